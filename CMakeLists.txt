@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(microrov VERSION 0.1.0 LANGUAGES CXX)
+
+# Host code is C++20; the freestanding libraries shared with the firmware
+# (control, link) set their own C++14 standard.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(MICROROV_WERROR "Treat compiler warnings as errors" OFF)
+option(MICROROV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MICROROV_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MICROROV_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+include(cmake/warnings.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(fmt REQUIRED)
+
+if(MICROROV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src/lti)
+add_subdirectory(src/vehicle)
+add_subdirectory(apps/microrov)
+
+if(MICROROV_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(MICROROV_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,49 @@
+#include "cli_support.hpp"
+
+#include <charconv>
+#include <cmath>
+
+namespace microrov::cli {
+
+double parse_number(const std::string& token, const std::string& what) {
+  double v = 0.0;
+  const char* first = token.data();
+  const char* last = token.data() + token.size();
+  if (!token.empty() && token[0] == '+') ++first;  // from_chars does not take a leading '+'
+  const auto [ptr, ec] = std::from_chars(first, last, v);
+  if (ec != std::errc() || ptr != last) throw InputError(what + ": '" + token + "' is not a number");
+  if (!std::isfinite(v)) throw InputError(what + ": '" + token + "' is not a finite number");
+  return v;
+}
+
+std::vector<double> parse_numbers(const std::string& text, const std::string& what) {
+  std::vector<double> out;
+  std::string token;
+  auto flush = [&] {
+    if (!token.empty()) out.push_back(parse_number(token, what));
+    token.clear();
+  };
+  for (char c : text) {
+    if (c == ' ' || c == ',' || c == '\t' || c == ';') flush();
+    else token.push_back(c);
+  }
+  flush();
+  if (out.empty()) throw InputError(what + ": no coefficients given");
+  return out;
+}
+
+nlohmann::json number(double x) {
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  if (std::isnan(x)) return nullptr;
+  return x;
+}
+
+nlohmann::json number(const std::optional<double>& x) { return x ? number(*x) : nlohmann::json(nullptr); }
+
+nlohmann::json complex_list(const lti::Roots& r) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const lti::Complex& c : r) a.push_back({c.real(), c.imag()});
+  return a;
+}
+
+}  // namespace microrov::cli

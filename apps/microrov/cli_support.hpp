@@ -1,0 +1,28 @@
+// Shared pieces of the microrov subcommands: input parsing that names the culprit, and JSON
+// conventions of the CLI contract (infinite values as "inf", complex numbers as [re, im]).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "microrov/lti/polynomial.hpp"
+
+namespace microrov::cli {
+
+// Bad usage or bad input: the CLI prints the message on one line and exits 2.
+struct InputError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+// Numbers separated by spaces and/or commas; what names the option in messages.
+std::vector<double> parse_numbers(const std::string& text, const std::string& what);
+double parse_number(const std::string& token, const std::string& what);
+
+nlohmann::json number(double x);                      // "inf"/"-inf" for infinities
+nlohmann::json number(const std::optional<double>& x);  // null when absent
+nlohmann::json complex_list(const lti::Roots& r);      // [[re, im], ...]
+
+}  // namespace microrov::cli

@@ -1,0 +1,38 @@
+// microrov: from pool-test data to deployed, verified controllers for a compact underwater vehicle.
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <cstdio>
+#include <exception>
+
+#include "analyze.hpp"
+#include "cli_support.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"microrov: model, identify, tune, deploy and verify a compact underwater vehicle"};
+  app.set_version_flag("--version", "microrov 0.1.0");
+  app.require_subcommand(1);
+  microrov::cli::add_analyze(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    fmt::print(stderr, "microrov: {}\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {  // bad input, including InputError
+    fmt::print(stderr, "microrov: {}\n", e.what());
+    return 2;
+  } catch (const std::domain_error& e) {  // a well-formed request with no answer (e.g. d2c)
+    fmt::print(stderr, "microrov: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "microrov: internal error: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}
