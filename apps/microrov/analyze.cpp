@@ -87,7 +87,7 @@ void run(const AnalyzeArgs& a) {
   std::string label;
   const lti::TransferFunction plant = resolve_model(a, label);
   std::optional<std::pair<double, double>> gains;
-  lti::TransferFunction controller(1.0, plant.ts());
+  lti::TransferFunction controller = lti::TransferFunction::gain(1.0, plant.ts());
   if (!a.pi.empty()) {
     const std::vector<double> k = parse_numbers(a.pi, "--pi");
     if (k.size() != 2) throw InputError("--pi: expected two numbers KP,KI");

@@ -25,7 +25,7 @@ TransferFunction feedback(const TransferFunction& g, const TransferFunction& h, 
 }
 
 TransferFunction feedback(const TransferFunction& g, double h, int sign) {
-  return feedback(g, TransferFunction(h, g.ts()), sign);
+  return feedback(g, TransferFunction::gain(h, g.ts()), sign);
 }
 
 TransferFunction operator*(const TransferFunction& a, const TransferFunction& b) { return series(a, b); }

@@ -45,35 +45,6 @@ std::vector<double> real_roots_in(const Poly& p_in, double lo, double hi) {
   return out;
 }
 
-// Correlation sum_i a_i b_{i+k} of coefficient sequences (ascending powers), for k = -(nb-1)..(na-1):
-// the coefficient of e^{jk theta} in A(e^{j theta}) conj(B(e^{j theta})).
-std::vector<double> correlation(const Poly& a_desc, const Poly& b_desc, int& k_min) {
-  const Poly a(a_desc.rbegin(), a_desc.rend()), b(b_desc.rbegin(), b_desc.rend());
-  const int na = static_cast<int>(a.size()), nb = static_cast<int>(b.size());
-  k_min = -(nb - 1);
-  std::vector<double> s(static_cast<std::size_t>(na + nb - 1), 0.0);
-  for (int i = 0; i < na; ++i)
-    for (int j = 0; j < nb; ++j) s[static_cast<std::size_t>(i - j - k_min)] += a[static_cast<std::size_t>(i)] * b[static_cast<std::size_t>(j)];
-  return s;
-}
-
-// sum_k c_k T_k(x) or sum_k c_k U_k(x) (Chebyshev, first or second kind) as a polynomial in x.
-Poly chebyshev_sum(const std::vector<double>& c, bool second_kind) {
-  Poly acc{0.0};
-  Poly prev{1.0};                                   // T_0 = U_0 = 1
-  Poly cur = second_kind ? Poly{2.0, 0.0} : Poly{1.0, 0.0};  // T_1 = x, U_1 = 2x
-  for (std::size_t k = 0; k < c.size(); ++k) {
-    const Poly& tk = k == 0 ? prev : cur;
-    acc = polyadd(acc, polyscale(tk, c[k]));
-    if (k >= 1) {
-      Poly next = polyadd(polymul({2.0, 0.0}, cur), polyscale(prev, -1.0));
-      prev = std::move(cur);
-      cur = std::move(next);
-    }
-  }
-  return acc;
-}
-
 double wrap180(double deg) {
   double r = std::fmod(deg + 180.0, 360.0);
   if (r <= 0.0) r += 360.0;
@@ -108,38 +79,33 @@ Candidates continuous_candidates(const TransferFunction& l) {
   return c;
 }
 
+// The bilinear map z = (1 + v T/2) / (1 - v T/2) takes the unit circle onto the imaginary axis,
+// z = e^{j theta} <-> v = j (2/T) tan(theta/2), so the continuous method finds the crossings of the
+// w-plane model exactly. This is far better conditioned than working in z when sampling is fast
+// (poles crowd near z = 1), which is the usual case.
+Poly to_w_plane(const Poly& p, std::size_t n, double ts) {
+  const double h = ts / 2.0;
+  Poly acc{0.0};
+  const std::size_t d = p.size() - 1;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::size_t k = d - i;  // power of z
+    Poly term{p[i]};
+    for (std::size_t j = 0; j < k; ++j) term = polymul(term, {h, 1.0});
+    for (std::size_t j = k; j < n; ++j) term = polymul(term, {-h, 1.0});
+    acc = polyadd(acc, term);
+  }
+  return acc;
+}
+
 Candidates discrete_candidates(const TransferFunction& l) {
   const double ts = l.ts();
-  int kmin_nn, kmin_dd, kmin_nd;
-  const std::vector<double> rnn = correlation(l.num(), l.num(), kmin_nn);
-  const std::vector<double> rdd = correlation(l.den(), l.den(), kmin_dd);
-  const std::vector<double> snd = correlation(l.num(), l.den(), kmin_nd);
-  // |N|^2 - |D|^2 = sum_{k>=0} w_k (rnn_k - rdd_k) T_k(cos theta), w_0 = 1, w_k = 2.
-  const int kmax = std::max(-kmin_nn, -kmin_dd);
-  std::vector<double> fc(static_cast<std::size_t>(kmax + 1), 0.0);
-  for (int k = 0; k <= kmax; ++k) {
-    const double a = k - kmin_nn < static_cast<int>(rnn.size()) ? rnn[static_cast<std::size_t>(k - kmin_nn)] : 0.0;
-    const double b = k - kmin_dd < static_cast<int>(rdd.size()) ? rdd[static_cast<std::size_t>(k - kmin_dd)] : 0.0;
-    fc[static_cast<std::size_t>(k)] = (k == 0 ? 1.0 : 2.0) * (a - b);
-  }
-  // Im(N conj D) = sin(theta) sum_{k>=1} (s_k - s_-k) U_{k-1}(cos theta).
-  auto s_at = [&](int k) {
-    const int idx = k - kmin_nd;
-    return idx >= 0 && idx < static_cast<int>(snd.size()) ? snd[static_cast<std::size_t>(idx)] : 0.0;
-  };
-  const int kspan = std::max(static_cast<int>(snd.size()) - 1 + kmin_nd, -kmin_nd);
-  std::vector<double> gc(static_cast<std::size_t>(std::max(kspan, 1)), 0.0);
-  for (int k = 1; k <= kspan; ++k) gc[static_cast<std::size_t>(k - 1)] = s_at(k) - s_at(-k);
-  Candidates c;
-  for (double cr : real_roots_in(chebyshev_sum(fc, false), -1.0, 1.0)) {
-    const double th = std::acos(cr);
-    if (th > 0.0) c.gain_cross_w.push_back(th / ts);
-  }
-  c.phase_cross_w = {0.0, M_PI / ts};
-  for (double cr : real_roots_in(chebyshev_sum(gc, true), -1.0, 1.0)) {
-    const double th = std::acos(cr);
-    if (th > 0.0 && th < M_PI) c.phase_cross_w.push_back(th / ts);
-  }
+  const std::size_t n = std::max(l.num().size(), l.den().size()) - 1;
+  const TransferFunction lw = make_tf_trimmed(to_w_plane(l.num(), n, ts), to_w_plane(l.den(), n, ts), 0.0);
+  Candidates c = continuous_candidates(lw);
+  auto back = [&](double nu) { return 2.0 * std::atan(nu * ts / 2.0) / ts; };
+  for (double& w : c.gain_cross_w) w = back(w);
+  for (double& w : c.phase_cross_w) w = back(w);
+  c.phase_cross_w.push_back(M_PI / ts);  // z = -1 (v = infinity): L is real there
   return c;
 }
 

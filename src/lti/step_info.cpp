@@ -306,7 +306,9 @@ StepInfo step_info(const TransferFunction& sys, const StepInfoOptions& opt) {
     if (closed_form) {
       modal.sample(g.dt, static_cast<std::size_t>(std::ceil(g.t_final / g.dt)) + 1, t, y);
     } else {
-      TimeResponse r = step(sys, {g.t_final, g.dt});
+      // Without the closed form the answer is interpolated: sample ten times finer.
+      const double dt = sys.is_discrete() ? g.dt : std::max(g.dt / 10.0, g.t_final / 1e6);
+      TimeResponse r = step(sys, {g.t_final, dt});
       t = std::move(r.t);
       y = std::move(r.y);
     }

@@ -14,8 +14,9 @@ class TransferFunction {
   // alike). Leading zeros of the numerator are dropped. Throws std::invalid_argument otherwise.
   TransferFunction(Poly num, Poly den, double ts = 0.0);
 
-  // A static gain.
-  explicit TransferFunction(double gain, double ts = 0.0) : TransferFunction(Poly{gain}, Poly{1.0}, ts) {}
+  // A static gain. (A named factory: a constructor taking two doubles would capture calls such
+  // as TransferFunction({1.0}, {2.0}) meant as polynomials.)
+  static TransferFunction gain(double k, double ts = 0.0) { return TransferFunction(Poly{k}, Poly{1.0}, ts); }
 
   // B(z^-1) / A(z^-1) in ascending powers of z^-1, as MATLAB's filter() and System Identification
   // Toolbox store discrete models (b = {0, b1, b2} carries one sample of delay).
