@@ -1,2 +1,3 @@
 include(GoogleTest)
 add_subdirectory(lti)
+add_subdirectory(cli)

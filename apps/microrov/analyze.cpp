@@ -21,11 +21,12 @@ struct AnalyzeArgs {
   double horizon = 30.0;
   double settling = 0.02;
   bool json = false;
+  bool num_given = false, den_given = false;
 };
 
 lti::TransferFunction resolve_model(const AnalyzeArgs& a, std::string& label) {
   if (!a.model.empty()) {
-    if (!a.num.empty() || !a.den.empty()) throw InputError("give either --model or --num/--den, not both");
+    if (a.num_given || a.den_given) throw InputError("give either --model or --num/--den, not both");
     const auto m = vehicle::find_paper_model(a.model);
     if (!m) {
       std::string names;
@@ -35,7 +36,7 @@ lti::TransferFunction resolve_model(const AnalyzeArgs& a, std::string& label) {
     label = m->name;
     return m->tf;
   }
-  if (a.num.empty() || a.den.empty()) throw InputError("give --model NAME, or both --num and --den");
+  if (!a.num_given || !a.den_given) throw InputError("give --model NAME, or both --num and --den");
   const std::vector<double> num = parse_numbers(a.num, "--num");
   const std::vector<double> den = parse_numbers(a.den, "--den");
   if (den.front() == 0.0) throw InputError("--den: leading coefficient is zero");
@@ -159,14 +160,18 @@ void add_analyze(CLI::App& app) {
   auto args = std::make_shared<AnalyzeArgs>();
   CLI::App* sub = app.add_subcommand("analyze", "Poles, margins and closed-loop step response of a model");
   sub->add_option("--model", args->model, "Built-in model: paper:heave, paper:yaw, paper:coupled-tf, paper:coupled-armax");
-  sub->add_option("--num", args->num, "Numerator coefficients, descending powers (\"b0 b1 ...\")");
-  sub->add_option("--den", args->den, "Denominator coefficients, descending powers (\"a0 a1 ...\")");
+  CLI::Option* num = sub->add_option("--num", args->num, "Numerator coefficients, descending powers (\"b0 b1 ...\")");
+  CLI::Option* den = sub->add_option("--den", args->den, "Denominator coefficients, descending powers (\"a0 a1 ...\")");
   sub->add_option("--ts", args->ts, "Sample time in seconds for a discrete --num/--den model (0 = continuous)");
   sub->add_option("--pi", args->pi, "PI controller gains KP,KI in the loop (unity feedback)");
   sub->add_option("--horizon", args->horizon, "ITAE horizon in seconds")->default_val(30.0);
   sub->add_option("--settling", args->settling, "Settling band as a fraction of the peak error")->default_val(0.02);
   sub->add_flag("--json", args->json, "Print one JSON object");
-  sub->callback([args] { run(*args); });
+  sub->callback([args, num, den] {
+    args->num_given = num->count() > 0;
+    args->den_given = den->count() > 0;
+    run(*args);
+  });
 }
 
 }  // namespace microrov::cli

@@ -13,6 +13,15 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "microrov 0.1.0");
   app.require_subcommand(1);
   microrov::cli::add_analyze(app);
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+      known = known || sub->get_name() == argv[1];
+    if (!known) {
+      fmt::print(stderr, "microrov: unknown subcommand '{}' (see microrov --help)\n", argv[1]);
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

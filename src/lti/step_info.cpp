@@ -22,8 +22,9 @@ const char* to_string(StepInfo::Status s) {
 namespace {
 
 // y(t) = y_final + sum r_i exp(p_i t): the step response of a proper model with distinct, non-zero
-// poles (partial fractions of G(s)/s). Complex arithmetic is written out: std::complex's
-// multiplication guards against NaN/Inf and is several times slower.
+// poles (partial fractions of G(s)/s). A conjugate pair is kept once with its residue doubled
+// (the sum is the real part). Complex arithmetic is written out: std::complex's multiplication
+// guards against NaN/Inf and is several times slower.
 struct ModalStep {
   double y_final = 0.0;
   std::vector<double> re_r, im_r, re_p, im_p;
@@ -88,7 +89,9 @@ bool make_modal(const TransferFunction& sys, const Roots& p, ModalStep& m) {
   const Poly dden = polyder(sys.den());
   double biggest = 0.0;
   for (const Complex& pi : p) {
-    const Complex r = polyval(sys.num(), pi) / (pi * polyval(dden, pi));
+    if (pi.imag() < 0.0) continue;  // the upper member of the pair stands for both
+    Complex r = polyval(sys.num(), pi) / (pi * polyval(dden, pi));
+    if (pi.imag() > 0.0) r *= 2.0;
     m.re_r.push_back(r.real());
     m.im_r.push_back(r.imag());
     m.re_p.push_back(pi.real());
@@ -120,7 +123,7 @@ double solve_bracketed(const std::function<void(double, double&, double&)>& f, d
     }
     double next = dfx != 0.0 ? x - fx / dfx : 0.5 * (a + b);
     if (!(next > std::min(a, b) && next < std::max(a, b))) next = 0.5 * (a + b);
-    if (std::abs(next - x) <= 1e-14 * std::max(1.0, std::abs(x))) return next;
+    if (std::abs(next - x) <= 1e-13 * std::max(1.0, std::abs(x))) return next;
     x = next;
   }
   return x;
@@ -295,7 +298,7 @@ StepInfo step_info(const TransferFunction& sys, const StepInfoOptions& opt) {
   }
   if (info.status != StepInfo::Status::ok) return info;
 
-  TimeGrid g = default_time_grid(sys);
+  TimeGrid g = default_time_grid(sys, p);
   ModalStep modal;
   const bool closed_form = !sys.is_discrete() && make_modal(sys, p, modal);
   const double y_final = dcgain(sys);

@@ -27,12 +27,14 @@ std::vector<double> time_vector(double t_final, double dt) {
   return t;
 }
 
-TimeGrid default_time_grid(const TransferFunction& sys) {
+TimeGrid default_time_grid(const TransferFunction& sys) { return default_time_grid(sys, poles(sys)); }
+
+TimeGrid default_time_grid(const TransferFunction& sys, const Roots& sys_poles) {
   const double ts = sys.ts();
   double slow_decay = std::numeric_limits<double>::infinity();  // slowest stable decay rate
   double growth = 0.0, fastest = 0.0, undamped = std::numeric_limits<double>::infinity();
   bool integrator = false;
-  for (Complex p : poles(sys)) {
+  for (Complex p : sys_poles) {
     if (sys.is_discrete()) {
       if (std::abs(p) < 1e-12) continue;  // a pure delay: no dynamics of its own
       p = std::log(p) / ts;

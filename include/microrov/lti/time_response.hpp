@@ -31,6 +31,7 @@ struct TimeOptions {
 // times for unstable models, several periods for undamped ones; a step that resolves the fastest
 // pole. Discrete models step at their sample time. At most 100 000 samples.
 TimeGrid default_time_grid(const TransferFunction& sys);
+TimeGrid default_time_grid(const TransferFunction& sys, const Roots& poles);  // poles known already
 
 TimeResponse step(const TransferFunction& sys, const TimeOptions& opt = {});
 

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Side by side: microrov's lti benchmarks against the same computations in Octave's control
+# package, with both results. Needs a release build and Octave (apt-get install octave
+# octave-control); prints a note and exits 0 without Octave.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bench=build/release/bench/lti_bench
+cli=build/release/apps/microrov/microrov
+if ! command -v octave-cli >/dev/null 2>&1; then
+  echo "octave-cli not found: install octave and octave-control to compare"; exit 0
+fi
+[ -x "$bench" ] || { echo "build first: cmake --preset release && cmake --build --preset release"; exit 1; }
+
+ours=$(mktemp); theirs=$(mktemp); trap 'rm -f "$ours" "$theirs"' EXIT
+"$bench" --benchmark_format=csv --benchmark_min_time=1 2>/dev/null |
+  awk -F, '/^"BM_/ { gsub(/"|BM_/, "", $1); unit=$5; gsub(/"/, "", unit);
+                     s = (unit=="ns") ? 1e-9 : (unit=="us") ? 1e-6 : (unit=="ms") ? 1e-3 : 1;
+                     print $1 "," $4 * s }' >"$ours"
+octave-cli -q bench/octave/lti_compare.m 2>/dev/null >"$theirs"
+
+printf "%-26s %14s %14s %10s\n" "computation" "microrov" "octave" "ratio"
+while IFS=, read -r name t_ours; do
+  t_oct=$(awk -F, -v n="$name" '$1 == n { print $2 }' "$theirs")
+  [ -n "$t_oct" ] || continue
+  awk -v n="$name" -v a="$t_ours" -v b="$t_oct" 'function f(x) {
+        return x < 1e-3 ? sprintf("%.2f us", x * 1e6) : sprintf("%.2f ms", x * 1e3) }
+      BEGIN { printf "%-26s %14s %14s %9.0fx\n", n, f(a), f(b), b / a }'
+done <"$ours"
+
+echo
+echo "results (microrov | octave)"
+h=$("$cli" analyze --model paper:heave --pi 400,104 --json)
+y=$("$cli" analyze --model paper:yaw --pi 270,68 --json)
+get() { grep -o "\"$2\": [^,]*" <<<"$1" | head -1 | awk '{ print $2 }'; }
+oct() { awk -F, -v k="$1" '$1 == "result" && $2 == k { print $3 }' "$theirs"; }
+printf "%-28s %-22s %s\n" "heave MPA phase margin deg" "$(get "$h" phase_margin_deg)" "$(oct heave_mpa_pm_deg)"
+printf "%-28s %-22s %s\n" "heave MPA wcp rad/s" "$(get "$h" wcp)" "$(oct heave_mpa_wcp)"
+printf "%-28s %-22s %s\n" "heave MPA gain margin" "$(get "$h" gain_margin_db)" "$(oct heave_mpa_gm)"
+printf "%-28s %-22s %s\n" "heave MPA settling time s" "$(get "$h" settling_time)" "$(oct heave_mpa_settling_time) (Octave's step grid)"
+printf "%-28s %-22s %s\n" "heave MPA overshoot %" "$(get "$h" overshoot_pct)" "$(oct heave_mpa_overshoot_pct) (Octave's step grid)"
+printf "%-28s %-22s %s\n" "yaw MPA phase margin deg" "$(get "$y" phase_margin_deg)" "$(oct yaw_mpa_pm_deg)"
+printf "%-28s %-22s %s\n" "yaw MPA wcp rad/s" "$(get "$y" wcp)" "$(oct yaw_mpa_wcp)"

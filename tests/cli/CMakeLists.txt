@@ -1,0 +1,6 @@
+add_executable(cli_tests analyze_cli_test.cpp)
+target_link_libraries(cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_tests PRIVATE MICROROV_BIN="$<TARGET_FILE:microrov>")
+add_dependencies(cli_tests microrov)
+microrov_warnings(cli_tests)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
