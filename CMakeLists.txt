@@ -27,6 +27,8 @@ if(MICROROV_SANITIZE)
 endif()
 
 add_subdirectory(src/lti)
+add_subdirectory(src/control)
+add_subdirectory(src/sysid)
 add_subdirectory(src/vehicle)
 add_subdirectory(apps/microrov)
 

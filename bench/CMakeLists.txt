@@ -1,3 +1,7 @@
 add_executable(lti_bench lti_bench.cpp)
 target_link_libraries(lti_bench PRIVATE microrov::lti microrov::vehicle benchmark::benchmark)
 microrov_warnings(lti_bench)
+
+add_executable(vehicle_bench vehicle_bench.cpp)
+target_link_libraries(vehicle_bench PRIVATE microrov::vehicle benchmark::benchmark)
+microrov_warnings(vehicle_bench)

@@ -1,3 +1,6 @@
 include(GoogleTest)
 add_subdirectory(lti)
+add_subdirectory(control)
+add_subdirectory(sysid)
+add_subdirectory(vehicle)
 add_subdirectory(cli)

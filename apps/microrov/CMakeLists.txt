@@ -1,6 +1,7 @@
 add_executable(microrov
   main.cpp
   analyze.cpp
+  simulate.cpp
   cli_support.cpp)
 target_link_libraries(microrov PRIVATE microrov::lti microrov::vehicle CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 microrov_warnings(microrov)

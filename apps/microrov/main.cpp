@@ -7,12 +7,14 @@
 
 #include "analyze.hpp"
 #include "cli_support.hpp"
+#include "simulate.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"microrov: model, identify, tune, deploy and verify a compact underwater vehicle"};
   app.set_version_flag("--version", "microrov 0.1.0");
   app.require_subcommand(1);
   microrov::cli::add_analyze(app);
+  microrov::cli::add_simulate(app);
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
@@ -39,6 +41,9 @@ int main(int argc, char** argv) {
   } catch (const std::domain_error& e) {  // a well-formed request with no answer (e.g. d2c)
     fmt::print(stderr, "microrov: {}\n", e.what());
     return 2;
+  } catch (const std::runtime_error& e) {  // e.g. an output file that cannot be written
+    fmt::print(stderr, "microrov: {}\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
     fmt::print(stderr, "microrov: internal error: {}\n", e.what());
     return 1;

@@ -1,6 +1,22 @@
+# The built-in vehicle's TOML is compiled in, so the binaries work from any directory.
+set(vehicle_toml ${PROJECT_SOURCE_DIR}/data/vehicle/microrov.toml)
+file(READ ${vehicle_toml} MICROROV_VEHICLE_TOML_TEXT)
+configure_file(builtin_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${vehicle_toml})
+
 add_library(microrov_vehicle
-  paper_models.cpp)
+  ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp
+  config.cpp
+  dynamics.cpp
+  linear_plant.cpp
+  linearize.cpp
+  paper_models.cpp
+  record.cpp
+  scenario.cpp
+  sensors.cpp
+  simulator.cpp)
 add_library(microrov::vehicle ALIAS microrov_vehicle)
 target_include_directories(microrov_vehicle PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(microrov_vehicle PUBLIC microrov::lti)
+target_link_libraries(microrov_vehicle PUBLIC microrov::lti microrov::sysid microrov::control nlohmann_json::nlohmann_json
+                      PRIVATE tomlplusplus::tomlplusplus)
 microrov_warnings(microrov_vehicle)

@@ -1,0 +1,108 @@
+#include "simulate.hpp"
+
+#include <fmt/core.h>
+
+#include <iostream>
+#include <memory>
+
+#include "cli_support.hpp"
+#include "microrov/vehicle/config.hpp"
+#include "microrov/vehicle/linear_plant.hpp"
+#include "microrov/vehicle/scenario.hpp"
+#include "microrov/vehicle/simulator.hpp"
+
+namespace microrov::cli {
+
+namespace {
+
+struct SimulateArgs {
+  std::string scenario;
+  std::string config;
+  std::uint64_t seed = 1;
+  double duration = 0.0;
+  std::string out;
+  std::string axis = "heave";
+  double amplitude = 0.0;
+  double depth = 1.0;
+  std::string plant = "nonlinear";
+  std::string heave_pi, yaw_pi;
+  bool ideal_sensors = false;
+  bool json = false;
+};
+
+vehicle::PiGains parse_gains(const std::string& text, const std::string& what, vehicle::PiGains fallback) {
+  if (text.empty()) return fallback;
+  const std::vector<double> k = parse_numbers(text, what);
+  if (k.size() != 2) throw InputError(what + ": expected two numbers KP,KI");
+  return {k[0], k[1]};
+}
+
+void run(const SimulateArgs& a) {
+  if (a.out.empty()) throw InputError("--out: an output CSV path is required");
+  if (a.duration < 0.0) throw InputError("--duration: must be >= 0 seconds");
+  vehicle::VehicleParams p = a.config.empty() ? vehicle::default_params() : vehicle::load_config(a.config);
+  if (a.ideal_sensors) {
+    p.depth_sensor.enabled = false;
+    p.gyro.enabled = false;
+  }
+  std::unique_ptr<vehicle::Plant> plant;
+  if (a.plant == "nonlinear") plant = std::make_unique<vehicle::Simulator>(p, a.seed);
+  else if (a.plant == "paper") plant = std::make_unique<vehicle::LinearPlant>(vehicle::LinearPlant::paper(a.seed, p));
+  else throw InputError("--plant: '" + a.plant + "' is not one of nonlinear, paper");
+
+  vehicle::Record rec({"t"});
+  if (a.scenario == "open-loop") {
+    vehicle::OpenLoopOptions o;
+    if (a.axis == "heave") o.axis = vehicle::Axis::heave;
+    else if (a.axis == "yaw") o.axis = vehicle::Axis::yaw;
+    else throw InputError("--axis: '" + a.axis + "' is not one of heave, yaw");
+    o.depth_m = a.depth;
+    o.excitation.seed = a.seed;
+    o.excitation.duration_s = a.duration > 0.0 ? a.duration : 150.0;
+    o.excitation.amplitude = a.amplitude > 0.0 ? a.amplitude : (o.axis == vehicle::Axis::heave ? 40.0 : 20.0);
+    rec = vehicle::run_open_loop(*plant, p, o);
+  } else if (a.scenario == "1" || a.scenario == "2") {
+    vehicle::ClosedLoopOptions o = vehicle::default_scenario(a.scenario == "1" ? 1 : 2);
+    o.heave = parse_gains(a.heave_pi, "--heave-pi", o.heave);
+    o.yaw = parse_gains(a.yaw_pi, "--yaw-pi", o.yaw);
+    if (a.duration > 0.0) o.duration_s = a.duration;
+    rec = vehicle::run_closed_loop(*plant, p, o);
+  } else {
+    throw InputError("--scenario: '" + a.scenario + "' is not one of 1, 2, open-loop");
+  }
+  rec.metadata()["seed"] = a.seed;
+  rec.metadata()["plant"] = a.plant;
+  rec.metadata()["config"] = a.config.empty() ? "<built-in microrov.toml>" : a.config;
+  rec.metadata()["parameters"] = vehicle::flatten(p);
+  rec.metadata()["generator"] = "microrov simulate 0.1.0";
+  rec.write(a.out);
+  if (a.json) {
+    std::cout << nlohmann::json{{"out", a.out}, {"rows", rec.rows()}, {"columns", rec.columns()}, {"metadata", rec.metadata()}}.dump(2)
+              << "\n";
+  } else {
+    fmt::print("wrote {} ({} rows, {:.1f} s) and {}.json\n", a.out, rec.rows(), rec.column("t").back(), a.out);
+  }
+}
+
+}  // namespace
+
+void add_simulate(CLI::App& app) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* sub = app.add_subcommand("simulate", "Simulate an experiment on the vehicle and write a telemetry CSV");
+  sub->add_option("--scenario", args->scenario, "1 (heave steps, yaw held), 2 (yaw steps, heave held) or open-loop")->required();
+  sub->add_option("--config", args->config, "Vehicle TOML (default: the built-in MicroROV)");
+  sub->add_option("--seed", args->seed, "Seed of the sensor noise and of the excitation pattern")->default_val(1);
+  sub->add_option("--duration", args->duration, "Seconds (default: the scenario's own, 150 s open loop)");
+  sub->add_option("--out", args->out, "Output CSV (a JSON sidecar F.json records seed and config)")->required();
+  sub->add_option("--axis", args->axis, "open-loop: the excited input, heave or yaw")->default_val("heave");
+  sub->add_option("--amplitude", args->amplitude, "open-loop: multistep amplitude in the paper's input units");
+  sub->add_option("--depth", args->depth, "open-loop: trim depth in metres")->default_val(1.0);
+  sub->add_option("--plant", args->plant, "nonlinear (the simulator) or paper (the paper's transfer functions)")->default_val("nonlinear");
+  sub->add_option("--heave-pi", args->heave_pi, "Heave PI gains KP,KI (default: the paper's MPA 400,104)");
+  sub->add_option("--yaw-pi", args->yaw_pi, "Yaw PI gains KP,KI (default: the paper's MPA 270,68)");
+  sub->add_flag("--ideal-sensors", args->ideal_sensors, "Switch off sensor noise, bias and quantisation");
+  sub->add_flag("--json", args->json, "Print a JSON summary");
+  sub->callback([args] { run(*args); });
+}
+
+}  // namespace microrov::cli

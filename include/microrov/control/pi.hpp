@@ -1,0 +1,137 @@
+// Discrete PI(D) controller for a fixed sample time, shared by the firmware and the host.
+// Freestanding C++14: no STL, no heap, no exceptions; float or double by template.
+//
+//   u = kp e + I + D,  e = setpoint - measurement,  I[k+1] = I[k] + ts ki e[k]
+//   D: derivative of the measurement (no kick on setpoint steps) through a first-order filter.
+//
+// The integrator stores the integral term itself (not the integral of e), so changing ki never
+// makes the output jump; changing kp is made bumpless by moving the integrator. Manual mode
+// forces the output and keeps the integrator tracking it, so the return to automatic is bumpless
+// and the integrator is never thrown away by a mode change.
+#ifndef MICROROV_CONTROL_PI_HPP
+#define MICROROV_CONTROL_PI_HPP
+
+namespace microrov {
+namespace control {
+
+enum class AntiWindup : unsigned char {
+  none,
+  clamping,          // stop integrating while the output is saturated in the error's direction
+  back_calculation,  // bleed the integrator by kt (u_limited - u_unlimited)
+};
+
+template <typename T>
+struct PiConfig {
+  T kp = T(0);
+  T ki = T(0);
+  T kd = T(0);
+  T derivative_tau = T(0);  // s, first-order filter on the derivative (0 = unfiltered)
+  T ts = T(0.02);           // s, sample time (> 0)
+  T out_min = T(-1e30);
+  T out_max = T(1e30);
+  AntiWindup anti_windup = AntiWindup::clamping;
+  T tracking_gain = T(0);   // kt in 1/s for back-calculation (0: use ki / kp, or 1/ts if kp = 0)
+};
+
+template <typename T>
+class Pi {
+ public:
+  explicit Pi(const PiConfig<T>& config) : c_(config) {}
+
+  // One sample: returns the limited output.
+  T update(T setpoint, T measurement) {
+    const T e = setpoint - measurement;
+    T d = T(0);
+    if (c_.kd != T(0)) {
+      if (has_last_) d_ = (c_.derivative_tau * d_ - c_.kd * (measurement - last_y_)) / (c_.derivative_tau + c_.ts);
+      d = d_;
+    }
+    last_y_ = measurement;
+    has_last_ = true;
+    last_e_ = e;
+    if (manual_) {
+      // Track: the integrator takes whatever makes the automatic output equal the manual one.
+      integrator_ = clamp(manual_out_) - c_.kp * e - d;
+      out_ = clamp(manual_out_);
+      saturated_ = out_ != manual_out_;
+      return out_;
+    }
+    const T unlimited = c_.kp * e + integrator_ + d;
+    out_ = clamp(unlimited);
+    saturated_ = out_ != unlimited;
+    switch (c_.anti_windup) {
+      case AntiWindup::none:
+        integrator_ += c_.ts * c_.ki * e;
+        break;
+      case AntiWindup::clamping: {
+        const bool pushing_out = (unlimited > c_.out_max && e > T(0)) || (unlimited < c_.out_min && e < T(0));
+        if (!pushing_out) integrator_ += c_.ts * c_.ki * e;
+        break;
+      }
+      case AntiWindup::back_calculation:
+        integrator_ += c_.ts * (c_.ki * e + tracking_gain() * (out_ - unlimited));
+        break;
+    }
+    return out_;
+  }
+
+  // New gains without a bump: the output at the last error stays what it was.
+  void set_gains(T kp, T ki, T kd = T(0)) {
+    integrator_ -= (kp - c_.kp) * last_e_;
+    c_.kp = kp;
+    c_.ki = ki;
+    c_.kd = kd;
+  }
+
+  void set_limits(T out_min, T out_max) {
+    c_.out_min = out_min;
+    c_.out_max = out_max;
+  }
+
+  // Manual mode: the output is u until set_automatic(); the integrator tracks it.
+  void set_manual(T u) {
+    manual_ = true;
+    manual_out_ = u;
+  }
+  void set_automatic() { manual_ = false; }
+  bool is_manual() const { return manual_; }
+
+  // Clears the history; the integrator starts from the given value (default 0).
+  void reset(T integrator = T(0)) {
+    integrator_ = integrator;
+    d_ = T(0);
+    last_e_ = T(0);
+    has_last_ = false;
+    out_ = T(0);
+    saturated_ = false;
+  }
+
+  T integrator() const { return integrator_; }
+  T output() const { return out_; }
+  bool saturated() const { return saturated_; }
+  const PiConfig<T>& config() const { return c_; }
+
+ private:
+  T clamp(T u) const { return u > c_.out_max ? c_.out_max : (u < c_.out_min ? c_.out_min : u); }
+  T tracking_gain() const {
+    if (c_.tracking_gain > T(0)) return c_.tracking_gain;
+    if (c_.kp != T(0) && c_.ki != T(0)) return c_.ki / c_.kp;  // kt = 1/Ti, the usual choice
+    return T(1) / c_.ts;
+  }
+
+  PiConfig<T> c_;
+  T integrator_ = T(0);
+  T d_ = T(0);
+  T last_y_ = T(0);
+  T last_e_ = T(0);
+  T out_ = T(0);
+  T manual_out_ = T(0);
+  bool has_last_ = false;
+  bool manual_ = false;
+  bool saturated_ = false;
+};
+
+}  // namespace control
+}  // namespace microrov
+
+#endif

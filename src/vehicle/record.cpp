@@ -1,0 +1,73 @@
+#include "microrov/vehicle/record.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace microrov::vehicle {
+
+Record::Record(std::vector<std::string> columns) : columns_(std::move(columns)), data_(columns_.size()) {
+  for (std::size_t i = 0; i < columns_.size(); ++i) {
+    if (!index_.emplace(columns_[i], i).second) throw std::invalid_argument("Record: duplicate column '" + columns_[i] + "'");
+  }
+}
+
+void Record::add_row(const std::vector<double>& values) {
+  if (values.size() != columns_.size()) throw std::invalid_argument("Record: row has the wrong number of values");
+  for (std::size_t i = 0; i < values.size(); ++i) data_[i].push_back(values[i]);
+}
+
+const std::vector<double>& Record::column(const std::string& name) const {
+  const auto it = index_.find(name);
+  if (it == index_.end()) throw std::invalid_argument("Record: no column '" + name + "'");
+  return data_[it->second];
+}
+
+const std::vector<std::string>& telemetry_columns() {
+  static const std::vector<std::string> c{
+      "t",          "depth_m",          "yaw_rad",          "depth_sp_m",      "yaw_sp_rad",
+      "u_heave",    "u_yaw",            "yaw_rate_rad_s",   "depth_true_m",    "yaw_true_rad",
+      "heave_velocity_true_m_s", "yaw_rate_true_rad_s", "thrust_vertical_n", "thrust_left_n", "thrust_right_n"};
+  return c;
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw std::runtime_error(path + ": cannot open for writing");
+    f << text;
+    f.flush();
+    if (!f) throw std::runtime_error(path + ": write failed");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path + ": cannot rename the temporary file into place");
+  }
+}
+
+void Record::write(const std::string& path) const {
+  std::string out;
+  out.reserve(rows() * columns_.size() * 12 + 256);
+  for (std::size_t i = 0; i < columns_.size(); ++i) {
+    if (i) out += ',';
+    out += columns_[i];
+  }
+  out += '\n';
+  char buf[32];
+  for (std::size_t r = 0; r < rows(); ++r) {
+    for (std::size_t i = 0; i < columns_.size(); ++i) {
+      if (i) out += ',';
+      const double v = data_[i][r];
+      if (std::isnan(v)) continue;  // not applicable: empty field
+      std::snprintf(buf, sizeof buf, "%.9g", v);
+      out += buf;
+    }
+    out += '\n';
+  }
+  write_file_atomically(path, out);
+  write_file_atomically(path + ".json", meta_.dump(2) + "\n");
+}
+
+}  // namespace microrov::vehicle

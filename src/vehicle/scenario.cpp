@@ -1,0 +1,120 @@
+#include "microrov/vehicle/scenario.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "microrov/control/pi.hpp"
+#include "microrov/vehicle/dynamics.hpp"
+
+namespace microrov::vehicle {
+
+namespace {
+constexpr double na = std::numeric_limits<double>::quiet_NaN();
+
+std::vector<double> row(double t, const Measurement& m, double depth_sp, double yaw_sp, double u_heave, double u_yaw,
+                        const Truth& tr) {
+  return {t, m.depth_m, m.yaw_rad, depth_sp, yaw_sp, u_heave, u_yaw, m.yaw_rate_rad_s, tr.depth_m, tr.yaw_rad,
+          tr.heave_velocity_m_s, tr.yaw_rate_rad_s, tr.thrust_vertical_n, tr.thrust_left_n, tr.thrust_right_n};
+}
+
+std::size_t control_steps(double duration_s, double period) {
+  return static_cast<std::size_t>(std::floor(duration_s / period + 1e-9)) + 1;
+}
+}  // namespace
+
+double SetpointSchedule::at(double t) const {
+  double v = values.empty() ? 0.0 : values.front();
+  for (std::size_t i = 0; i < times_s.size() && i < values.size(); ++i)
+    if (t + 1e-9 >= times_s[i]) v = values[i];
+  return v;
+}
+
+ClosedLoopOptions default_scenario(int scenario) {
+  ClosedLoopOptions o;
+  o.scenario = scenario;
+  if (scenario == 1) {
+    o.depth = {{0, 10, 35, 60, 85}, {0.5, 1.0, 1.5, 1.0, 0.5}};
+    o.yaw_sp = {{0}, {0.0}};
+    o.duration_s = 110;
+  } else if (scenario == 2) {
+    o.depth = {{0}, {1.0}};
+    o.yaw_sp = {{0, 10, 30, 50, 70}, {0.0, 0.5, 1.0, 0.5, 0.0}};
+    o.duration_s = 90;
+  } else {
+    throw std::invalid_argument("scenario must be 1 or 2");
+  }
+  return o;
+}
+
+Record run_open_loop(Plant& plant, const VehicleParams& p, const OpenLoopOptions& opt) {
+  const double period = 1.0 / p.control_rate_hz;
+  sysid::MultistepOptions ex = opt.excitation;
+  ex.ts = period;
+  const std::vector<double> u = sysid::multistep(ex);
+  const Commands hold = plant.settle(opt.depth_m, std::nullopt);
+  Record rec(telemetry_columns());
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    const double u_heave = hold.vertical + (opt.axis == Axis::heave ? u[k] : 0.0);
+    const double u_yaw = opt.axis == Axis::yaw ? u[k] : 0.0;
+    plant.set_commands(mix(u_heave, u_yaw));
+    rec.add_row(row(plant.time(), plant.measure(), na, na, u_heave, u_yaw, plant.truth()));
+    if (k + 1 < u.size()) plant.advance(period);
+  }
+  rec.metadata() = {{"experiment", "open-loop"},
+                    {"axis", opt.axis == Axis::heave ? "heave" : "yaw"},
+                    {"depth_m", opt.depth_m},
+                    {"trim_u_heave", hold.vertical},
+                    {"excitation", {{"amplitude", ex.amplitude}, {"offset", ex.offset}, {"min_hold_s", ex.min_hold_s},
+                                    {"max_hold_s", ex.max_hold_s}, {"seed", ex.seed}, {"duration_s", ex.duration_s}}}};
+  return rec;
+}
+
+Record run_closed_loop(Plant& plant, const VehicleParams& p, const ClosedLoopOptions& opt_in) {
+  const ClosedLoopOptions defaults = default_scenario(opt_in.scenario);
+  ClosedLoopOptions opt = opt_in;
+  if (opt.depth.values.empty()) opt.depth = defaults.depth;
+  if (opt.yaw_sp.values.empty()) opt.yaw_sp = defaults.yaw_sp;
+  if (opt.duration_s <= 0.0) opt.duration_s = defaults.duration_s;
+  const double period = 1.0 / p.control_rate_hz;
+
+  // Start where the loops would have settled: integrators preloaded with the trim commands.
+  const Commands hold = plant.settle(opt.depth.at(0.0), opt.yaw_sp.at(0.0));
+  control::PiConfig<double> ch;
+  ch.kp = opt.heave.kp;
+  ch.ki = opt.heave.ki;
+  ch.ts = period;
+  ch.out_min = -p.vertical.max_command_units;
+  ch.out_max = p.vertical.max_command_units;
+  control::PiConfig<double> cy = ch;
+  cy.kp = opt.yaw.kp;
+  cy.ki = opt.yaw.ki;
+  cy.out_min = -p.rear.max_command_units;
+  cy.out_max = p.rear.max_command_units;
+  control::Pi<double> heave(ch), yaw(cy);
+  heave.reset(hold.vertical);
+  yaw.reset((hold.left - hold.right) / 2.0);
+
+  Record rec(telemetry_columns());
+  const std::size_t n = control_steps(opt.duration_s, period);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = plant.time();
+    const Measurement m = plant.measure();
+    const double z_sp = opt.depth.at(t), psi_sp = opt.yaw_sp.at(t);
+    const double u_heave = heave.update(z_sp, m.depth_m);
+    const double u_yaw = yaw.update(psi_sp, m.yaw_rad);
+    plant.set_commands(mix(u_heave, u_yaw));
+    rec.add_row(row(t, m, z_sp, psi_sp, u_heave, u_yaw, plant.truth()));
+    if (k + 1 < n) plant.advance(period);
+  }
+  rec.metadata() = {{"experiment", "scenario"},
+                    {"scenario", opt.scenario},
+                    {"heave_pi", {{"kp", opt.heave.kp}, {"ki", opt.heave.ki}}},
+                    {"yaw_pi", {{"kp", opt.yaw.kp}, {"ki", opt.yaw.ki}}},
+                    {"depth_schedule", {{"t", opt.depth.times_s}, {"value", opt.depth.values}}},
+                    {"yaw_schedule", {{"t", opt.yaw_sp.times_s}, {"value", opt.yaw_sp.values}}},
+                    {"duration_s", opt.duration_s}};
+  return rec;
+}
+
+}  // namespace microrov::vehicle

@@ -1,0 +1,88 @@
+#include "microrov/control/pi.hpp"
+
+#include <gtest/gtest.h>
+
+namespace microrov::control {
+namespace {
+
+PiConfig<double> config(double kp, double ki) {
+  PiConfig<double> c;
+  c.kp = kp;
+  c.ki = ki;
+  c.ts = 0.1;
+  c.out_min = -10.0;
+  c.out_max = 10.0;
+  return c;
+}
+
+TEST(Pi, ProportionalPlusForwardEulerIntegral) {
+  Pi<double> pi(config(2.0, 0.5));
+  EXPECT_DOUBLE_EQ(pi.update(1.0, 0.0), 2.0);            // kp e, integrator still 0
+  EXPECT_DOUBLE_EQ(pi.update(1.0, 0.0), 2.0 + 0.05);     // + ts ki e
+  EXPECT_DOUBLE_EQ(pi.integrator(), 0.1);
+}
+
+TEST(Pi, ClampingStopsWindUpWhileSaturated) {
+  Pi<double> pi(config(1.0, 10.0));
+  for (int i = 0; i < 100; ++i) pi.update(50.0, 0.0);  // saturated high the whole time
+  EXPECT_TRUE(pi.saturated());
+  const double wound = pi.integrator();
+  EXPECT_LE(wound, 10.0);  // it stopped as soon as the output reached the limit
+  // The error reverses: the output leaves the limit at once instead of unwinding for seconds.
+  EXPECT_LT(pi.update(-1.0, 0.0), 10.0);
+}
+
+TEST(Pi, BackCalculationBleedsTheIntegrator) {
+  PiConfig<double> c = config(1.0, 10.0);
+  c.anti_windup = AntiWindup::back_calculation;
+  c.tracking_gain = 5.0;
+  Pi<double> pi(c);
+  for (int i = 0; i < 500; ++i) pi.update(50.0, 0.0);
+  // Steady state of I' = ki e + kt (u_sat - u): I = u_sat - kp e + ki e / kt.
+  EXPECT_NEAR(pi.integrator(), 10.0 - 50.0 + 10.0 * 50.0 / 5.0, 1e-6);
+  PiConfig<double> n = config(1.0, 10.0);
+  n.anti_windup = AntiWindup::none;
+  Pi<double> free(n);
+  for (int i = 0; i < 500; ++i) free.update(50.0, 0.0);
+  EXPECT_NEAR(free.integrator(), 500 * 0.1 * 10.0 * 50.0, 1e-6);
+}
+
+TEST(Pi, GainChangeIsBumpless) {
+  Pi<double> pi(config(2.0, 1.0));
+  for (int i = 0; i < 10; ++i) pi.update(1.0, 0.3);
+  const double before = pi.output();
+  pi.set_gains(5.0, 3.0);
+  // Same error, new gains: the output continues from where it was.
+  // The step after "before" integrated with the old ki.
+  EXPECT_NEAR(pi.update(1.0, 0.3), before + 0.1 * 1.0 * 0.7, 1e-12);
+}
+
+TEST(Pi, ManualToAutomaticIsBumplessAndKeepsTheIntegrator) {
+  Pi<double> pi(config(2.0, 1.0));
+  pi.set_manual(4.0);
+  for (int i = 0; i < 5; ++i) EXPECT_DOUBLE_EQ(pi.update(1.0, 0.5), 4.0);
+  pi.set_automatic();
+  EXPECT_NEAR(pi.update(1.0, 0.5), 4.0, 1e-12);  // picks up from the manual output
+  EXPECT_NEAR(pi.integrator(), 4.0 - 2.0 * 0.5 + 0.1 * 0.5, 1e-12);
+}
+
+TEST(Pi, DerivativeActsOnTheMeasurementOnly) {
+  PiConfig<double> c = config(0.0, 0.0);
+  c.kd = 1.0;
+  Pi<double> pi(c);
+  pi.update(0.0, 0.0);
+  EXPECT_DOUBLE_EQ(pi.update(5.0, 0.0), 0.0);    // a setpoint step gives no kick
+  EXPECT_DOUBLE_EQ(pi.update(5.0, 0.1), -1.0);   // -kd dy/dt = -0.1/0.1
+}
+
+TEST(Pi, FloatInstantiation) {
+  PiConfig<float> c;
+  c.kp = 1.0f;
+  c.ki = 1.0f;
+  c.ts = 0.02f;
+  Pi<float> pi(c);
+  EXPECT_FLOAT_EQ(pi.update(1.0f, 0.0f), 1.0f);
+}
+
+}  // namespace
+}  // namespace microrov::control

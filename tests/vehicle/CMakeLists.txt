@@ -1,0 +1,9 @@
+add_executable(vehicle_tests
+  calibration_test.cpp
+  config_test.cpp
+  dynamics_test.cpp
+  scenario_test.cpp
+  simulator_test.cpp)
+target_link_libraries(vehicle_tests PRIVATE microrov::vehicle GTest::gtest_main)
+microrov_warnings(vehicle_tests)
+gtest_discover_tests(vehicle_tests DISCOVERY_TIMEOUT 60)

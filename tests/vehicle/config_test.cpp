@@ -1,0 +1,69 @@
+#include "microrov/vehicle/config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace microrov::vehicle {
+namespace {
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_config(text, "my.toml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, BuiltInIsThePaperVehicle) {
+  const VehicleParams& p = default_params();
+  EXPECT_DOUBLE_EQ(p.mass_kg, 1.68);        // Table 1
+  EXPECT_DOUBLE_EQ(p.added_mass_kg, 0.34);  // Table 1, equivalent water
+  EXPECT_DOUBLE_EQ(p.thruster_arm_m, 0.11);
+  EXPECT_GE(p.yaw_inertia_kg_m2, 0.019);
+  EXPECT_LE(p.yaw_inertia_kg_m2, 0.02);
+  EXPECT_LE(p.internal_step_s, 1e-3);
+  EXPECT_DOUBLE_EQ(p.control_rate_hz, 50.0);
+}
+
+TEST(Config, PartialFileOverridesOnlyItsKeys) {
+  const VehicleParams p = parse_config("[rigid_body]\nmass_kg = 2.5\n[sensors.depth]\nenabled = false\n", "my.toml");
+  EXPECT_DOUBLE_EQ(p.mass_kg, 2.5);
+  EXPECT_FALSE(p.depth_sensor.enabled);
+  EXPECT_DOUBLE_EQ(p.added_mass_kg, default_params().added_mass_kg);
+}
+
+TEST(Config, IntegersAreAcceptedAsNumbers) {
+  EXPECT_DOUBLE_EQ(parse_config("[rigid_body]\nmass_kg = 2\n", "my.toml").mass_kg, 2.0);
+}
+
+TEST(Config, ErrorsNameFileLineAndKey) {
+  EXPECT_EQ(error_of("[rigid_body]\nmass_g = 1680\n"),
+            "my.toml:2: unknown key 'rigid_body.mass_g' (units are part of the key names; see data/vehicle/microrov.toml)");
+  EXPECT_EQ(error_of("[rigid_body]\n\nmass_kg = -1.0\n"), "my.toml:3: key 'rigid_body.mass_kg' must be positive (got -1)");
+  EXPECT_EQ(error_of("[heave]\nlinear_drag_n_s_per_m = nan\n"), "my.toml:2: key 'heave.linear_drag_n_s_per_m' must be finite");
+  EXPECT_EQ(error_of("[rigid_body]\nmass_kg = \"heavy\"\n"), "my.toml:2: key 'rigid_body.mass_kg' must be a number");
+  EXPECT_EQ(error_of("[sensors.gyro]\nenabled = 1\n"), "my.toml:2: key 'sensors.gyro.enabled' must be true or false");
+  EXPECT_NE(error_of("[rigid_body\nmass_kg = 1\n").find("my.toml:1:"), std::string::npos);
+  EXPECT_NE(error_of("[simulation]\ninternal_step_s = 0.0007\n").find("simulation.control_rate_hz"), std::string::npos);
+}
+
+TEST(Config, MissingFileIsNamed) {
+  try {
+    load_config("/nonexistent/vehicle.toml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/vehicle.toml: cannot open the file");
+  }
+}
+
+TEST(Config, FlattenListsEveryKey) {
+  const auto m = flatten(default_params());
+  EXPECT_DOUBLE_EQ(m.at("rigid_body.mass_kg"), 1.68);
+  EXPECT_DOUBLE_EQ(m.at("sensors.depth.enabled"), 1.0);
+  EXPECT_GE(m.size(), 30u);
+}
+
+}  // namespace
+}  // namespace microrov::vehicle
