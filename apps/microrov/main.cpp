@@ -7,7 +7,9 @@
 
 #include "analyze.hpp"
 #include "cli_support.hpp"
+#include "design.hpp"
 #include "simulate.hpp"
+#include "tune.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"microrov: model, identify, tune, deploy and verify a compact underwater vehicle"};
@@ -15,6 +17,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   microrov::cli::add_analyze(app);
   microrov::cli::add_simulate(app);
+  microrov::cli::add_tune(app);
+  microrov::cli::add_design(app);
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))

@@ -1,0 +1,111 @@
+#include "design.hpp"
+
+#include <fmt/core.h>
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
+#include "microrov/lti/loop_analysis.hpp"
+#include "microrov/lti/pid.hpp"
+#include "microrov/tune/mprl.hpp"
+#include "model_option.hpp"
+
+namespace microrov::cli {
+
+namespace {
+
+struct DesignArgs {
+  std::string method = "mprl";
+  std::string axis = "heave";
+  std::string model;
+  std::string kp_range, ki_range;
+  unsigned grid = 60;
+  bool json = false;
+};
+
+std::pair<double, double> range(const std::string& text, const std::string& what, std::pair<double, double> fallback) {
+  if (text.empty()) return fallback;
+  const std::vector<double> v = parse_numbers(text, what);
+  if (v.size() != 2 || !(v[0] < v[1]) || v[0] < 0.0) throw InputError(what + ": expected LO,HI with 0 <= LO < HI");
+  return {v[0], v[1]};
+}
+
+nlohmann::json verdict_json(const control::AxisVerdict& v, bool pm_rule) {
+  return {{"stable", v.stable},           {"peak_time", v.peak_time},
+          {"overshoot", v.overshoot},     {"settling_time", v.settling_time},
+          {"infinite_gain_margin", v.infinite_gain_margin}, {"phase_margin_60", v.phase_margin},
+          {"all_time_domain", v.stable && v.peak_time && v.overshoot && v.settling_time}, {"phase_margin_rule_this_axis", pm_rule}};
+}
+
+void run(const DesignArgs& a) {
+  if (a.method != "mprl") throw InputError("--method: '" + a.method + "' is not supported (use mprl)");
+  if (a.grid < 2 || a.grid > 400) throw InputError("--grid: between 2 and 400 points per gain");
+  const lti::TransferFunction plant = plant_for(a.model, a.axis);
+  const bool heave = a.axis == "heave";
+  tune::MprlOptions o;
+  o.specs = heave ? control::heave_specs : control::yaw_specs;
+  const auto kp = range(a.kp_range, "--kp-range", heave ? std::pair{20.0, 1000.0} : std::pair{20.0, 600.0});
+  const auto ki = range(a.ki_range, "--ki-range", {1.0, 300.0});
+  o.kp_lo = kp.first;
+  o.kp_hi = kp.second;
+  o.ki_lo = ki.first;
+  o.ki_hi = ki.second;
+  o.kp_steps = o.ki_steps = a.grid;
+  const tune::MprlResult r = tune::mprl(plant, o);
+  const tune::GridPoint& c = r.choice;
+  const control::AxisVerdict v = control::check({c.stable, c.peak_time, c.overshoot, c.settling_time, c.gain_margin_db, c.phase_margin_deg}, o.specs);
+
+  if (a.json) {
+    nlohmann::json grid = nlohmann::json::array();
+    for (const tune::GridPoint& g : r.grid)
+      grid.push_back({g.kp, g.ki, g.stable, number(g.peak_time), number(g.settling_time), number(g.overshoot), number(g.phase_margin_deg)});
+    nlohmann::json contours = nlohmann::json::array();
+    for (const tune::Contour& ct : r.contours) contours.push_back({{"quantity", ct.quantity}, {"level", ct.level}, {"lines", ct.lines}});
+    nlohmann::json j{{"method", "mprl"},
+                     {"axis", a.axis},
+                     {"model", a.model.empty() ? (heave ? "paper:heave" : "paper:yaw") : a.model},
+                     {"specs", {{"max_peak_time_s", o.specs.max_peak_time_s}, {"max_overshoot_pct", o.specs.max_overshoot_pct},
+                                {"max_settling_time_s", o.specs.max_settling_time_s}, {"min_phase_margin_deg", control::min_phase_margin_deg}}},
+                     {"gains", {{"kp", c.kp}, {"ki", c.ki}}},
+                     {"feasible", r.feasible},
+                     {"performance", {{"peak_time", number(c.peak_time)}, {"settling_time", number(c.settling_time)},
+                                      {"overshoot_pct", number(c.overshoot)}, {"phase_margin_deg", number(c.phase_margin_deg)},
+                                      {"gain_margin_db", number(c.gain_margin_db)}, {"slack", number(c.slack)}}},
+                     {"verdict", verdict_json(v, v.phase_margin)},
+                     {"grid_columns", {"kp", "ki", "stable", "peak_time", "settling_time", "overshoot_pct", "phase_margin_deg"}},
+                     {"grid", grid},
+                     {"contours", contours}};
+    std::cout << j.dump() << "\n";
+    return;
+  }
+  auto yes = [](bool b) { return b ? "met" : "MISSED"; };
+  fmt::print("MPRL design, {} loop ({}), grid {} x {} over kp [{:g}, {:g}], ki [{:g}, {:g}]\n", a.axis,
+             a.model.empty() ? (heave ? "paper:heave" : "paper:yaw") : a.model, a.grid, a.grid, o.kp_lo, o.kp_hi, o.ki_lo, o.ki_hi);
+  fmt::print("gains        kp = {:.2f}, ki = {:.2f}  ({})\n", c.kp, c.ki,
+             r.feasible ? "meets Tp, Ts and %OS with the most margin" : "no grid point meets all time specs: least violation");
+  fmt::print("peak time    {:.3f} s  (<= {:g} s: {})\n", c.peak_time, o.specs.max_peak_time_s, yes(v.peak_time));
+  fmt::print("settling     {:.3f} s  (<= {:g} s, 2 % band: {})\n", c.settling_time, o.specs.max_settling_time_s, yes(v.settling_time));
+  fmt::print("overshoot    {:.2f} %  (<= {:g} %: {})\n", c.overshoot, o.specs.max_overshoot_pct, yes(v.overshoot));
+  fmt::print("gain margin  {}  (infinite: {})\n", std::isinf(c.gain_margin_db) ? std::string("inf") : fmt::format("{:.2f} dB", c.gain_margin_db),
+             yes(v.infinite_gain_margin));
+  fmt::print("phase margin {:.2f} deg  (>= 60 deg on at least one axis; this axis: {})\n", c.phase_margin_deg,
+             v.phase_margin ? "yes" : "no");
+}
+
+}  // namespace
+
+void add_design(CLI::App& app) {
+  auto args = std::make_shared<DesignArgs>();
+  CLI::App* sub = app.add_subcommand("design", "Design PI gains by the multi-parameter root locus (Section 5)");
+  sub->add_option("--method", args->method, "mprl")->default_val("mprl");
+  sub->add_option("--axis", args->axis, "heave or yaw")->default_val("heave");
+  sub->add_option("--model", args->model, "Built-in plant (default: paper:heave or paper:yaw)");
+  sub->add_option("--kp-range", args->kp_range, "LO,HI of the kp grid");
+  sub->add_option("--ki-range", args->ki_range, "LO,HI of the ki grid");
+  sub->add_option("--grid", args->grid, "Grid points per gain")->default_val(60);
+  sub->add_flag("--json", args->json, "Print one JSON object (with the grid and the spec contours)");
+  sub->callback([args] { run(*args); });
+}
+
+}  // namespace microrov::cli

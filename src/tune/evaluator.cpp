@@ -1,0 +1,134 @@
+#include "microrov/tune/evaluator.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "microrov/control/pi.hpp"
+#include "microrov/lti/discretize.hpp"
+#include "microrov/vehicle/config.hpp"
+#include "microrov/vehicle/simulator.hpp"
+
+namespace microrov::tune {
+
+namespace {
+constexpr double divergence_bound = 1e4;  // |y| beyond this many step heights: the loop diverges
+
+void check_experiment(const StepExperiment& e) {
+  if (!(e.horizon_s > 0.0) || !(e.dt > 0.0) || e.dt > e.horizon_s)
+    throw std::invalid_argument("step experiment: need 0 < dt <= horizon");
+  if (!(e.output_limit > 0.0)) throw std::invalid_argument("step experiment: output limit must be positive");
+}
+
+control::PiConfig<double> pi_config(double kp, double ki, const StepExperiment& e) {
+  control::PiConfig<double> c;
+  c.kp = kp;
+  c.ki = ki;
+  c.ts = e.dt;
+  c.out_min = -e.output_limit;
+  c.out_max = e.output_limit;
+  return c;
+}
+}  // namespace
+
+LinearEvaluator::LinearEvaluator(const lti::TransferFunction& plant, const StepExperiment& e) : e_(e) {
+  check_experiment(e);
+  if (plant.is_discrete() || !plant.is_proper()) throw std::invalid_argument("LinearEvaluator: plant must be continuous and proper");
+  const lti::StateSpace d = lti::c2d(lti::tf2ss(plant), e.dt);
+  n_ = static_cast<int>(d.order());
+  a_.resize(static_cast<std::size_t>(n_ * n_));
+  b_.resize(static_cast<std::size_t>(n_));
+  c_.resize(static_cast<std::size_t>(n_));
+  for (int i = 0; i < n_; ++i) {
+    for (int j = 0; j < n_; ++j) a_[static_cast<std::size_t>(i * n_ + j)] = d.a(i, j);
+    b_[static_cast<std::size_t>(i)] = d.b(i, 0);
+    c_[static_cast<std::size_t>(i)] = d.c(0, i);
+  }
+  d_ = d.d(0, 0);
+}
+
+template <class Sink>
+double LinearEvaluator::run(double kp, double ki, Sink&& sink) const {
+  if (!std::isfinite(kp) || !std::isfinite(ki)) return divergence_cost(0.0, e_.horizon_s);
+  control::Pi<double> pi(pi_config(kp, ki, e_));
+  constexpr int max_order = 16;
+  double x[max_order] = {}, next[max_order];
+  const auto steps = static_cast<long>(std::floor(e_.horizon_s / e_.dt + 1e-9));
+  double cost = 0.0;
+  for (long k = 0; k <= steps; ++k) {
+    const double t = static_cast<double>(k) * e_.dt;
+    // The output before the controller acts on this sample (strictly proper plants: d_ = 0, so
+    // there is no algebraic loop; a biproper plant sees the previous command, a one-sample lag).
+    double y = d_ * pi.output();
+    for (int i = 0; i < n_; ++i) y += c_[static_cast<std::size_t>(i)] * x[i];
+    if (!(std::abs(y) < divergence_bound)) return divergence_cost(t, e_.horizon_s);
+    const double err = 1.0 - y;
+    const double u = pi.update(1.0, y);
+    sink(t, y, u);
+    cost += integrand(e_.cost, t, err) * e_.dt;
+    for (int i = 0; i < n_; ++i) {
+      double acc = b_[static_cast<std::size_t>(i)] * u;
+      for (int j = 0; j < n_; ++j) acc += a_[static_cast<std::size_t>(i * n_ + j)] * x[j];
+      next[i] = acc;
+    }
+    for (int i = 0; i < n_; ++i) x[i] = next[i];
+  }
+  return std::isfinite(cost) ? cost : divergence_cost(e_.horizon_s, e_.horizon_s);
+}
+
+double LinearEvaluator::operator()(double kp, double ki) const {
+  return run(kp, ki, [](double, double, double) {});
+}
+
+void LinearEvaluator::response(double kp, double ki, std::vector<double>& t, std::vector<double>& y, std::vector<double>& u) const {
+  t.clear();
+  y.clear();
+  u.clear();
+  run(kp, ki, [&](double tt, double yy, double uu) {
+    t.push_back(tt);
+    y.push_back(yy);
+    u.push_back(uu);
+  });
+}
+
+NonlinearEvaluator::NonlinearEvaluator(const vehicle::VehicleParams& p, vehicle::Axis axis, const StepExperiment& e,
+                                       double step, double depth_m, vehicle::PiGains other_loop)
+    : p_(p), axis_(axis), e_(e), step_(step), depth_(depth_m), other_(other_loop) {
+  check_experiment(e);
+  if (!(std::abs(step) > 0.0)) throw std::invalid_argument("NonlinearEvaluator: step must be non-zero");
+  p_.depth_sensor.enabled = false;
+  p_.gyro.enabled = false;
+  p_.control_rate_hz = 1.0 / e.dt;
+  vehicle::validate(p_, "NonlinearEvaluator");
+}
+
+double NonlinearEvaluator::operator()(double kp, double ki) const {
+  if (!std::isfinite(kp) || !std::isfinite(ki)) return divergence_cost(0.0, e_.horizon_s);
+  vehicle::Simulator sim(p_, 1);
+  const bool heave_axis = axis_ == vehicle::Axis::heave;
+  const vehicle::Commands hold = sim.settle(depth_, 0.0);
+  const vehicle::PiGains hg = heave_axis ? vehicle::PiGains{kp, ki} : other_;
+  const vehicle::PiGains yg = heave_axis ? other_ : vehicle::PiGains{kp, ki};
+  StepExperiment hl = e_, yl = e_;
+  hl.output_limit = p_.vertical.max_command_units;
+  yl.output_limit = p_.rear.max_command_units;
+  control::Pi<double> heave(pi_config(hg.kp, hg.ki, hl)), yaw(pi_config(yg.kp, yg.ki, yl));
+  heave.reset(hold.vertical);
+  yaw.reset((hold.left - hold.right) / 2.0);
+  const double z_sp = depth_ + (heave_axis ? step_ : 0.0);
+  const double psi_sp = heave_axis ? 0.0 : step_;
+  const auto steps = static_cast<long>(std::floor(e_.horizon_s / e_.dt + 1e-9));
+  double cost = 0.0;
+  for (long k = 0; k <= steps; ++k) {
+    const double t = static_cast<double>(k) * e_.dt;
+    const vehicle::Measurement m = sim.measure();
+    const double err = heave_axis ? (z_sp - m.depth_m) / step_ : (psi_sp - m.yaw_rad) / step_;
+    if (!(std::abs(err) < divergence_bound)) return divergence_cost(t, e_.horizon_s);
+    const double uh = heave.update(z_sp, m.depth_m), uy = yaw.update(psi_sp, m.yaw_rad);
+    sim.set_commands(vehicle::mix(uh, uy));
+    cost += integrand(e_.cost, t, err) * e_.dt;
+    if (k < steps) sim.advance(e_.dt);
+  }
+  return std::isfinite(cost) ? cost : divergence_cost(e_.horizon_s, e_.horizon_s);
+}
+
+}  // namespace microrov::tune

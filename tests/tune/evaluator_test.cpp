@@ -1,0 +1,76 @@
+#include "microrov/tune/evaluator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "microrov/lti/interconnect.hpp"
+#include "microrov/lti/loop_analysis.hpp"
+#include "microrov/lti/pid.hpp"
+#include "microrov/vehicle/config.hpp"
+#include "microrov/vehicle/paper_models.hpp"
+
+namespace microrov::tune {
+namespace {
+
+// Integrator plant, P-only control: e[k+1] = q e[k] with q = 1 - kp dt, so the rectangle-rule
+// costs are geometric sums: IAE = dt/(1-q), ISE = dt/(1-q^2), ITAE = dt^2 q/(1-q)^2,
+// ITSE = dt^2 q^2/(1-q^2)^2 (the horizon makes the tails negligible).
+TEST(LinearEvaluator, CostsMatchGeometricSums) {
+  const double kp = 2.0, dt = 0.01, q = 1.0 - kp * dt;
+  StepExperiment e;
+  e.dt = dt;
+  e.horizon_s = 30.0;
+  const lti::TransferFunction integrator({1.0}, {1.0, 0.0});
+  e.cost = Cost::iae;
+  EXPECT_NEAR(LinearEvaluator(integrator, e)(kp, 0.0), dt / (1 - q), 1e-12);
+  e.cost = Cost::ise;
+  EXPECT_NEAR(LinearEvaluator(integrator, e)(kp, 0.0), dt / (1 - q * q), 1e-12);
+  e.cost = Cost::itae;
+  EXPECT_NEAR(LinearEvaluator(integrator, e)(kp, 0.0), dt * dt * q / ((1 - q) * (1 - q)), 1e-12);
+  e.cost = Cost::itse;
+  EXPECT_NEAR(LinearEvaluator(integrator, e)(kp, 0.0), dt * dt * q * q / ((1 - q * q) * (1 - q * q)), 1e-12);
+}
+
+TEST(LinearEvaluator, DigitalLoopMatchesTheContinuousLoopItae) {
+  // At 100 Hz the digital PI is close to the continuous one the paper analyses.
+  const lti::TransferFunction g = vehicle::paper_heave();
+  StepExperiment e;
+  const double digital = LinearEvaluator(g, e)(400.0, 104.0);
+  const double continuous = lti::step_itae(lti::feedback(lti::pid(400.0, 104.0) * g, 1.0), 30.0, 1e-3);
+  EXPECT_NEAR(digital, continuous, 0.02 * continuous);
+}
+
+TEST(LinearEvaluator, UnstableAndNonFiniteGainsCostALotButFinitely) {
+  StepExperiment e;
+  const LinearEvaluator ev(lti::TransferFunction({1.0}, {1.0, -1.0}), e);  // unstable plant
+  const double c = ev(0.5, 0.0);  // closed-loop pole at +0.5
+  EXPECT_TRUE(std::isfinite(c));
+  EXPECT_GT(c, 1e8);
+  EXPECT_TRUE(std::isfinite(ev(NAN, 1.0)));
+  // Diverging earlier costs more: a slope back towards stability (pole +0.5 vs +0.1).
+  EXPECT_GT(ev(0.5, 0.0), ev(0.9, 0.0));
+  EXPECT_LT(ev(1.5, 0.0), 1e3);  // pole at -0.5: stable, an ordinary cost
+}
+
+TEST(LinearEvaluator, SaturationSlowsTheResponse) {
+  StepExperiment e;
+  const LinearEvaluator free(vehicle::paper_heave(), e);
+  e.output_limit = 200.0;
+  const LinearEvaluator limited(vehicle::paper_heave(), e);
+  EXPECT_GT(limited(400.0, 104.0), free(400.0, 104.0));
+}
+
+TEST(NonlinearEvaluator, CostIsCloseToTheLinearModelsForSmallSteps) {
+  // The calibrated vehicle behaves like eq 30 for small steps, so the costs agree roughly.
+  StepExperiment e;
+  e.dt = 0.02;
+  const NonlinearEvaluator nl(vehicle::default_params(), vehicle::Axis::heave, e, 0.2, 1.0, vehicle::paper_yaw_mpa);
+  const double c_nl = nl(400.0, 104.0);
+  const double c_lin = LinearEvaluator(vehicle::paper_heave(), e)(400.0, 104.0);
+  EXPECT_TRUE(std::isfinite(c_nl));
+  EXPECT_NEAR(c_nl, c_lin, 0.5 * c_lin);
+}
+
+}  // namespace
+}  // namespace microrov::tune
