@@ -5,3 +5,7 @@ microrov_warnings(lti_bench)
 add_executable(vehicle_bench vehicle_bench.cpp)
 target_link_libraries(vehicle_bench PRIVATE microrov::vehicle benchmark::benchmark)
 microrov_warnings(vehicle_bench)
+
+add_executable(tune_bench tune_bench.cpp)
+target_link_libraries(tune_bench PRIVATE microrov::tune benchmark::benchmark)
+microrov_warnings(tune_bench)

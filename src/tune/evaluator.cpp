@@ -33,6 +33,7 @@ control::PiConfig<double> pi_config(double kp, double ki, const StepExperiment& 
 LinearEvaluator::LinearEvaluator(const lti::TransferFunction& plant, const StepExperiment& e) : e_(e) {
   check_experiment(e);
   if (plant.is_discrete() || !plant.is_proper()) throw std::invalid_argument("LinearEvaluator: plant must be continuous and proper");
+  if (plant.order() < 1 || plant.order() > 8) throw std::invalid_argument("LinearEvaluator: plant order must be 1 to 8");
   const lti::StateSpace d = lti::c2d(lti::tf2ss(plant), e.dt);
   n_ = static_cast<int>(d.order());
   a_.resize(static_cast<std::size_t>(n_ * n_));
@@ -46,33 +47,68 @@ LinearEvaluator::LinearEvaluator(const lti::TransferFunction& plant, const StepE
   d_ = d.d(0, 0);
 }
 
+namespace {
+
+// The closed loop with the plant order and the cost fixed at compile time: the inner loop is a
+// handful of multiply-adds, which is what makes a campaign of 10^5 evaluations take a second.
+template <int N, Cost C, class Sink>
+double run_fixed(const double* a, const double* b, const double* c, double d, const StepExperiment& e, double kp,
+                 double ki, Sink&& sink) {
+  control::Pi<double> pi(pi_config(kp, ki, e));
+  double x[N] = {};
+  const auto steps = static_cast<long>(std::floor(e.horizon_s / e.dt + 1e-9));
+  double cost = 0.0;
+  for (long k = 0; k <= steps; ++k) {
+    const double t = static_cast<double>(k) * e.dt;
+    // The output before the controller acts on this sample (strictly proper plants: d = 0, so
+    // there is no algebraic loop; a biproper plant sees the previous command, a one-sample lag).
+    double y = d * pi.output();
+    for (int i = 0; i < N; ++i) y += c[i] * x[i];
+    if (!(std::abs(y) < divergence_bound)) return divergence_cost(t, e.horizon_s);
+    const double u = pi.update(1.0, y);
+    sink(t, y, u);
+    cost += integrand(C, t, 1.0 - y);
+    double next[N];
+    for (int i = 0; i < N; ++i) {
+      double acc = b[i] * u;
+      for (int j = 0; j < N; ++j) acc += a[i * N + j] * x[j];
+      next[i] = acc;
+    }
+    for (int i = 0; i < N; ++i) x[i] = next[i];
+  }
+  cost *= e.dt;
+  return std::isfinite(cost) ? cost : divergence_cost(e.horizon_s, e.horizon_s);
+}
+
+template <int N, class Sink>
+double run_order(const double* a, const double* b, const double* c, double d, const StepExperiment& e, double kp, double ki,
+                 Sink&& sink) {
+  switch (e.cost) {
+    case Cost::itae: return run_fixed<N, Cost::itae>(a, b, c, d, e, kp, ki, sink);
+    case Cost::iae: return run_fixed<N, Cost::iae>(a, b, c, d, e, kp, ki, sink);
+    case Cost::ise: return run_fixed<N, Cost::ise>(a, b, c, d, e, kp, ki, sink);
+    case Cost::itse: return run_fixed<N, Cost::itse>(a, b, c, d, e, kp, ki, sink);
+  }
+  return divergence_cost(0.0, e.horizon_s);
+}
+
+}  // namespace
+
 template <class Sink>
 double LinearEvaluator::run(double kp, double ki, Sink&& sink) const {
   if (!std::isfinite(kp) || !std::isfinite(ki)) return divergence_cost(0.0, e_.horizon_s);
-  control::Pi<double> pi(pi_config(kp, ki, e_));
-  constexpr int max_order = 16;
-  double x[max_order] = {}, next[max_order];
-  const auto steps = static_cast<long>(std::floor(e_.horizon_s / e_.dt + 1e-9));
-  double cost = 0.0;
-  for (long k = 0; k <= steps; ++k) {
-    const double t = static_cast<double>(k) * e_.dt;
-    // The output before the controller acts on this sample (strictly proper plants: d_ = 0, so
-    // there is no algebraic loop; a biproper plant sees the previous command, a one-sample lag).
-    double y = d_ * pi.output();
-    for (int i = 0; i < n_; ++i) y += c_[static_cast<std::size_t>(i)] * x[i];
-    if (!(std::abs(y) < divergence_bound)) return divergence_cost(t, e_.horizon_s);
-    const double err = 1.0 - y;
-    const double u = pi.update(1.0, y);
-    sink(t, y, u);
-    cost += integrand(e_.cost, t, err) * e_.dt;
-    for (int i = 0; i < n_; ++i) {
-      double acc = b_[static_cast<std::size_t>(i)] * u;
-      for (int j = 0; j < n_; ++j) acc += a_[static_cast<std::size_t>(i * n_ + j)] * x[j];
-      next[i] = acc;
-    }
-    for (int i = 0; i < n_; ++i) x[i] = next[i];
+  const double *a = a_.data(), *b = b_.data(), *c = c_.data();
+  switch (n_) {
+    case 1: return run_order<1>(a, b, c, d_, e_, kp, ki, sink);
+    case 2: return run_order<2>(a, b, c, d_, e_, kp, ki, sink);
+    case 3: return run_order<3>(a, b, c, d_, e_, kp, ki, sink);
+    case 4: return run_order<4>(a, b, c, d_, e_, kp, ki, sink);
+    case 5: return run_order<5>(a, b, c, d_, e_, kp, ki, sink);
+    case 6: return run_order<6>(a, b, c, d_, e_, kp, ki, sink);
+    case 7: return run_order<7>(a, b, c, d_, e_, kp, ki, sink);
+    case 8: return run_order<8>(a, b, c, d_, e_, kp, ki, sink);
   }
-  return std::isfinite(cost) ? cost : divergence_cost(e_.horizon_s, e_.horizon_s);
+  throw std::logic_error("LinearEvaluator: plant order above 8");
 }
 
 double LinearEvaluator::operator()(double kp, double ki) const {
