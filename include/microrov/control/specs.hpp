@@ -23,7 +23,7 @@ struct AxisPerformance {
   double peak_time_s;
   double overshoot_pct;
   double settling_time_s;
-  double gain_margin_db;  // +inf when there is no phase crossover
+  double gain_margin_db;  // +inf (or >= 1e30) when there is no phase crossover
   double phase_margin_deg;
 };
 
@@ -43,7 +43,7 @@ inline AxisVerdict check(const AxisPerformance& p, const AxisSpecs& s) {
   v.peak_time = p.stable && p.peak_time_s <= s.max_peak_time_s;
   v.overshoot = p.stable && p.overshoot_pct <= s.max_overshoot_pct;
   v.settling_time = p.stable && p.settling_time_s <= s.max_settling_time_s;
-  v.infinite_gain_margin = p.stable && p.gain_margin_db > 1e300;
+  v.infinite_gain_margin = p.stable && p.gain_margin_db >= 1e30;  // +inf (no phase crossover); 1e30 fits a 32-bit AVR double
   v.phase_margin = p.stable && p.phase_margin_deg >= min_phase_margin_deg;
   return v;
 }

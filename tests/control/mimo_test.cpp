@@ -1,0 +1,67 @@
+#include "microrov/control/mimo_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "microrov/control/specs.hpp"
+
+namespace microrov::control {
+namespace {
+
+MimoConfig<double> config() {
+  MimoConfig<double> c;
+  c.heave.kp = 400;
+  c.heave.ki = 0;
+  c.heave.out_min = -500;
+  c.heave.out_max = 500;
+  c.yaw.kp = 100;
+  c.yaw.ki = 0;
+  c.yaw.out_min = -300;
+  c.yaw.out_max = 300;
+  return c;
+}
+
+TEST(MimoController, MixesHeaveAndYawOntoTheThrusters) {
+  MimoController<double> m(config());
+  const ThrusterCommands<double> u = m.update(1.5, 1.0, 0.2, 0.0, 50.0);
+  EXPECT_DOUBLE_EQ(u.vertical, 200.0);       // 400 * 0.5 m
+  EXPECT_DOUBLE_EQ(u.left, 50.0 + 20.0);     // surge + u_yaw
+  EXPECT_DOUBLE_EQ(u.right, 50.0 - 20.0);    // surge - u_yaw
+}
+
+TEST(MimoController, YawKeepsPriorityOverSurgeAtTheLimit) {
+  MimoController<double> m(config());
+  const ThrusterCommands<double> u = m.update(1.0, 1.0, 2.5, 0.0, 200.0);  // u_yaw = 250
+  EXPECT_DOUBLE_EQ(u.left, 300.0);   // surge cut to 50 so that the differential stays 250
+  EXPECT_DOUBLE_EQ(u.right, -200.0);
+  EXPECT_DOUBLE_EQ(u.left - u.right, 500.0);
+}
+
+TEST(MimoController, FeedForwardCancelsTheKnownCoupling) {
+  MimoConfig<double> c = config();
+  c.heave_to_yaw_ff = -0.1;
+  MimoController<double> m(c);
+  const ThrusterCommands<double> u = m.update(2.0, 1.0, 0.0, 0.0);  // u_heave = 400
+  EXPECT_DOUBLE_EQ(m.u_yaw(), -40.0);
+  EXPECT_DOUBLE_EQ(u.left, -40.0);
+  EXPECT_DOUBLE_EQ(u.right, 40.0);
+  EXPECT_DOUBLE_EQ(m.update(10.0, 0.0, 0.0, 0.0).vertical, 500.0);  // clipped to the thruster
+}
+
+TEST(Specs, SectionFiveCriteria) {
+  const AxisVerdict ok = check({true, 4.4, 14.8, 9.0, INFINITY, 71.4}, heave_specs);
+  EXPECT_TRUE(ok.all());
+  EXPECT_TRUE(ok.phase_margin);
+  const AxisVerdict yaw = check({true, 3.0, 22.0, 4.3, INFINITY, 39.5}, yaw_specs);  // the paper's root-locus yaw
+  EXPECT_TRUE(yaw.peak_time);
+  EXPECT_FALSE(yaw.overshoot);
+  EXPECT_TRUE(yaw.settling_time);
+  EXPECT_FALSE(yaw.phase_margin);
+  EXPECT_TRUE(phase_margin_rule(ok, yaw));  // 60 deg in at least one DoF
+  EXPECT_FALSE(check({true, 1, 1, 1, 12.0, 80}, yaw_specs).infinite_gain_margin);
+  EXPECT_FALSE(check({false, 1, 1, 1, INFINITY, 80}, yaw_specs).all());
+}
+
+}  // namespace
+}  // namespace microrov::control
