@@ -92,6 +92,86 @@ double run_order(const double* a, const double* b, const double* c, double d, co
   return divergence_cost(0.0, e.horizon_s);
 }
 
+// Without saturation and with a strictly proper plant the loop is linear: z = [x; I] obeys
+// z[k+1] = M z[k] + g with M = [[A - kp B C, B], [-ki dt C, 1]], g = [kp B; ki dt], and the error is
+// e[k] = 1 - C x[k] — exactly what control::Pi computes when it never saturates. Stepping four
+// samples at a time (z[k+4] = M^4 z[k] + g4, each e[k+j] a dot product with z[k]) takes the long
+// chain of dependent multiply-adds off the critical path.
+template <int N, Cost C>
+double run_linear(const double* a, const double* b, const double* c, const StepExperiment& e, double kp, double ki) {
+  constexpr int M = N + 1;
+  const double dt = e.dt;
+  double m[M][M] = {}, g[M] = {};
+  for (int i = 0; i < N; ++i) {
+    for (int j = 0; j < N; ++j) m[i][j] = a[i * N + j] - kp * b[i] * c[j];
+    m[i][N] = b[i];
+    g[i] = kp * b[i];
+  }
+  for (int j = 0; j < N; ++j) m[N][j] = -ki * dt * c[j];
+  m[N][N] = 1.0;
+  g[N] = ki * dt;
+  // h[j] = [C 0] M^j and offsets q[j] = [C 0] (M^(j-1) + ... + I) g, for j = 0..3; then M^4, g4.
+  double h[4][M] = {}, q[4] = {}, p[M][M], pg[M];  // p = M^j, pg = (M^(j-1) + ... + I) g
+  for (int i = 0; i < M; ++i) {
+    for (int j = 0; j < M; ++j) p[i][j] = i == j ? 1.0 : 0.0;
+    pg[i] = 0.0;
+  }
+  for (int s = 0; s < 4; ++s) {
+    for (int j = 0; j < M; ++j) {
+      double acc = 0.0;
+      for (int i = 0; i < N; ++i) acc += c[i] * p[i][j];
+      h[s][j] = acc;
+    }
+    for (int i = 0; i < N; ++i) q[s] += c[i] * pg[i];
+    double np[M][M], npg[M];
+    for (int i = 0; i < M; ++i) {
+      npg[i] = g[i];
+      for (int j = 0; j < M; ++j) {
+        double acc = 0.0;
+        for (int k = 0; k < M; ++k) acc += m[i][k] * p[k][j];
+        np[i][j] = acc;
+        npg[i] += m[i][j] * pg[j];
+      }
+    }
+    for (int i = 0; i < M; ++i) {
+      pg[i] = npg[i];
+      for (int j = 0; j < M; ++j) p[i][j] = np[i][j];
+    }
+  }
+  double z[M] = {};
+  const auto steps = static_cast<long>(std::floor(e.horizon_s / dt + 1e-9));
+  double cost = 0.0;
+  for (long k = 0; k <= steps; k += 4) {
+    for (int s = 0; s < 4 && k + s <= steps; ++s) {
+      double y = q[s];
+      for (int j = 0; j < M; ++j) y += h[s][j] * z[j];
+      const double t = static_cast<double>(k + s) * dt;
+      if (!(std::abs(y) < divergence_bound)) return divergence_cost(t, e.horizon_s);
+      cost += integrand(C, t, 1.0 - y);
+    }
+    double nz[M];
+    for (int i = 0; i < M; ++i) {
+      double acc = pg[i];
+      for (int j = 0; j < M; ++j) acc += p[i][j] * z[j];
+      nz[i] = acc;
+    }
+    for (int i = 0; i < M; ++i) z[i] = nz[i];
+  }
+  cost *= dt;
+  return std::isfinite(cost) ? cost : divergence_cost(e.horizon_s, e.horizon_s);
+}
+
+template <int N>
+double linear_order(const double* a, const double* b, const double* c, const StepExperiment& e, double kp, double ki) {
+  switch (e.cost) {
+    case Cost::itae: return run_linear<N, Cost::itae>(a, b, c, e, kp, ki);
+    case Cost::iae: return run_linear<N, Cost::iae>(a, b, c, e, kp, ki);
+    case Cost::ise: return run_linear<N, Cost::ise>(a, b, c, e, kp, ki);
+    case Cost::itse: return run_linear<N, Cost::itse>(a, b, c, e, kp, ki);
+  }
+  return divergence_cost(0.0, e.horizon_s);
+}
+
 }  // namespace
 
 template <class Sink>
@@ -112,6 +192,20 @@ double LinearEvaluator::run(double kp, double ki, Sink&& sink) const {
 }
 
 double LinearEvaluator::operator()(double kp, double ki) const {
+  if (std::isinf(e_.output_limit) && d_ == 0.0 && std::isfinite(kp) && std::isfinite(ki)) {
+    const double *a = a_.data(), *b = b_.data(), *c = c_.data();
+    switch (n_) {
+      case 1: return linear_order<1>(a, b, c, e_, kp, ki);
+      case 2: return linear_order<2>(a, b, c, e_, kp, ki);
+      case 3: return linear_order<3>(a, b, c, e_, kp, ki);
+      case 4: return linear_order<4>(a, b, c, e_, kp, ki);
+      default: break;
+    }
+  }
+  return run(kp, ki, [](double, double, double) {});
+}
+
+double LinearEvaluator::saturating(double kp, double ki) const {
   return run(kp, ki, [](double, double, double) {});
 }
 

@@ -32,6 +32,24 @@ TEST(LinearEvaluator, CostsMatchGeometricSums) {
   EXPECT_NEAR(LinearEvaluator(integrator, e)(kp, 0.0), dt * dt * q * q / ((1 - q * q) * (1 - q * q)), 1e-12);
 }
 
+TEST(LinearEvaluator, FastLinearPathEqualsThePiLoop) {
+  for (const auto& g : {vehicle::paper_heave(), vehicle::paper_yaw(), vehicle::paper_coupled_tf()}) {
+    for (Cost c : {Cost::itae, Cost::iae, Cost::ise, Cost::itse}) {
+      StepExperiment e;
+      e.cost = c;
+      e.horizon_s = 30.01;  // not a multiple of four samples
+      const LinearEvaluator ev(g, e);
+      for (auto [kp, ki] : {std::pair{400.0, 104.0}, std::pair{20.0, 300.0}, std::pair{50.0, 1.0}}) {
+        const double fast = ev(kp, ki), slow = ev.saturating(kp, ki);
+        EXPECT_NEAR(fast, slow, 1e-9 * std::max(1.0, std::abs(slow))) << kp << " " << ki;
+      }
+    }
+  }
+  // Unstable: both report the same divergence cost.
+  const LinearEvaluator ev(lti::TransferFunction({1.0}, {1.0, -1.0}), StepExperiment{});
+  EXPECT_DOUBLE_EQ(ev(0.5, 0.0), ev.saturating(0.5, 0.0));
+}
+
 TEST(LinearEvaluator, DigitalLoopMatchesTheContinuousLoopItae) {
   // At 100 Hz the digital PI is close to the continuous one the paper analyses.
   const lti::TransferFunction g = vehicle::paper_heave();
