@@ -18,7 +18,7 @@ namespace {
 struct DesignArgs {
   std::string method = "mprl";
   std::string axis = "heave";
-  std::string model;
+  ModelChoice model;
   std::string kp_range, ki_range;
   unsigned grid = 60;
   bool json = false;
@@ -64,7 +64,7 @@ void run(const DesignArgs& a) {
     for (const tune::Contour& ct : r.contours) contours.push_back({{"quantity", ct.quantity}, {"level", ct.level}, {"lines", ct.lines}});
     nlohmann::json j{{"method", "mprl"},
                      {"axis", a.axis},
-                     {"model", a.model.empty() ? (heave ? "paper:heave" : "paper:yaw") : a.model},
+                     {"model", describe(a.model, a.axis)},
                      {"specs", {{"max_peak_time_s", o.specs.max_peak_time_s}, {"max_overshoot_pct", o.specs.max_overshoot_pct},
                                 {"max_settling_time_s", o.specs.max_settling_time_s}, {"min_phase_margin_deg", control::min_phase_margin_deg}}},
                      {"gains", {{"kp", c.kp}, {"ki", c.ki}}},
@@ -81,7 +81,7 @@ void run(const DesignArgs& a) {
   }
   auto yes = [](bool b) { return b ? "met" : "MISSED"; };
   fmt::print("MPRL design, {} loop ({}), grid {} x {} over kp [{:g}, {:g}], ki [{:g}, {:g}]\n", a.axis,
-             a.model.empty() ? (heave ? "paper:heave" : "paper:yaw") : a.model, a.grid, a.grid, o.kp_lo, o.kp_hi, o.ki_lo, o.ki_hi);
+             describe(a.model, a.axis), a.grid, a.grid, o.kp_lo, o.kp_hi, o.ki_lo, o.ki_hi);
   fmt::print("gains        kp = {:.2f}, ki = {:.2f}  ({})\n", c.kp, c.ki,
              r.feasible ? "meets Tp, Ts and %OS with the most margin" : "no grid point meets all time specs: least violation");
   fmt::print("peak time    {:.3f} s  (<= {:g} s: {})\n", c.peak_time, o.specs.max_peak_time_s, yes(v.peak_time));
@@ -100,7 +100,9 @@ void add_design(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("design", "Design PI gains by the multi-parameter root locus (Section 5)");
   sub->add_option("--method", args->method, "mprl")->default_val("mprl");
   sub->add_option("--axis", args->axis, "heave or yaw")->default_val("heave");
-  sub->add_option("--model", args->model, "Built-in plant (default: paper:heave or paper:yaw)");
+  sub->add_option("--model", args->model.model, "Built-in plant, or an identified model's JSON (default: paper:heave or paper:yaw)");
+  sub->add_option("--num", args->model.num, "Plant numerator, descending powers of s");
+  sub->add_option("--den", args->model.den, "Plant denominator, descending powers of s");
   sub->add_option("--kp-range", args->kp_range, "LO,HI of the kp grid");
   sub->add_option("--ki-range", args->ki_range, "LO,HI of the ki grid");
   sub->add_option("--grid", args->grid, "Grid points per gain")->default_val(60);

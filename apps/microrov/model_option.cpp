@@ -1,24 +1,83 @@
 #include "model_option.hpp"
 
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
 #include "cli_support.hpp"
 #include "microrov/vehicle/paper_models.hpp"
 
 namespace microrov::cli {
 
+namespace {
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+std::vector<double> coefficients(const nlohmann::json& j, const std::string& path, const std::string& file) {
+  if (!j.is_array() || j.empty()) throw InputError(file + ": " + path + " must be a non-empty array of numbers");
+  std::vector<double> v;
+  for (const auto& x : j) {
+    if (!x.is_number()) throw InputError(file + ": " + path + " holds a value that is not a number");
+    v.push_back(x.get<double>());
+  }
+  return v;
+}
+
+lti::TransferFunction from_identified(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw InputError("--model: cannot open '" + path + "'");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(f);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(path + ": not JSON (" + std::string(e.what()) + ")");
+  }
+  const nlohmann::json* c = nullptr;
+  if (j.contains("model") && j["model"].contains("continuous")) c = &j["model"]["continuous"];
+  if (!c || !c->contains("num") || !c->contains("den"))
+    throw InputError(path + ": no model.continuous.num/den (write it with microrov identify --json)");
+  const std::vector<double> num = coefficients((*c)["num"], "model.continuous.num", path);
+  const std::vector<double> den = coefficients((*c)["den"], "model.continuous.den", path);
+  if (den.front() == 0.0) throw InputError(path + ": model.continuous.den has a zero leading coefficient");
+  lti::TransferFunction g(num, den);
+  if (!g.is_proper()) throw InputError(path + ": the identified model is improper");
+  return g;
+}
+
+}  // namespace
+
 void check_axis(const std::string& axis) {
   if (axis != "heave" && axis != "yaw") throw InputError("--axis: '" + axis + "' is not one of heave, yaw");
 }
 
-lti::TransferFunction plant_for(const std::string& name, const std::string& axis) {
+lti::TransferFunction plant_for(const ModelChoice& m, const std::string& axis) {
   check_axis(axis);
-  if (name.empty()) return axis == "heave" ? vehicle::paper_heave() : vehicle::paper_yaw();
-  const auto m = vehicle::find_paper_model(name);
-  if (!m) {
-    std::string names;
-    for (const auto& pm : vehicle::paper_models()) names += (names.empty() ? "" : ", ") + pm.name;
-    throw InputError("--model: unknown model '" + name + "' (built-ins: " + names + ")");
+  if (!m.num.empty() || !m.den.empty()) {
+    if (!m.model.empty()) throw InputError("give either --model or --num/--den, not both");
+    if (m.num.empty() || m.den.empty()) throw InputError("--num and --den go together");
+    const std::vector<double> num = parse_numbers(m.num, "--num"), den = parse_numbers(m.den, "--den");
+    if (den.front() == 0.0) throw InputError("--den: leading coefficient is zero");
+    lti::TransferFunction g(num, den);
+    if (!g.is_proper()) throw InputError("--num/--den: model is improper (numerator degree exceeds denominator degree)");
+    return g;
   }
-  return m->tf;
+  if (m.model.empty()) return axis == "heave" ? vehicle::paper_heave() : vehicle::paper_yaw();
+  if (ends_with(m.model, ".json")) return from_identified(m.model);
+  const auto pm = vehicle::find_paper_model(m.model);
+  if (!pm) {
+    std::string names;
+    for (const auto& p : vehicle::paper_models()) names += (names.empty() ? "" : ", ") + p.name;
+    throw InputError("--model: unknown model '" + m.model + "' (built-ins: " + names + ", or an identified model's .json)");
+  }
+  return pm->tf;
+}
+
+std::string describe(const ModelChoice& m, const std::string& axis) {
+  if (!m.num.empty()) return "custom";
+  if (!m.model.empty()) return m.model;
+  return axis == "heave" ? "paper:heave" : "paper:yaw";
 }
 
 }  // namespace microrov::cli

@@ -1,4 +1,6 @@
-// The plant a subcommand works on: a built-in paper model by name, or the default of an axis.
+// The plant a subcommand works on: a built-in paper model by name, a model identified earlier
+// (the JSON `microrov identify --json` prints: its model.continuous), explicit --num/--den, or
+// the default of an axis.
 #pragma once
 
 #include <string>
@@ -7,8 +9,14 @@
 
 namespace microrov::cli {
 
-// name empty: the axis's paper model (heave: eq 30, yaw: eq 29). Throws InputError otherwise.
-lti::TransferFunction plant_for(const std::string& name, const std::string& axis);
+struct ModelChoice {
+  std::string model;     // "paper:..." or a path ending in .json; empty: the axis's paper model
+  std::string num, den;  // coefficients, descending powers of s
+};
+
+// Throws InputError naming the option at fault.
+lti::TransferFunction plant_for(const ModelChoice& m, const std::string& axis);
+std::string describe(const ModelChoice& m, const std::string& axis);
 
 // "heave" or "yaw"; throws InputError naming --axis.
 void check_axis(const std::string& axis);

@@ -18,7 +18,7 @@ namespace {
 
 struct TuneArgs {
   std::string axis = "heave";
-  std::string model;
+  ModelChoice model;
   std::string algorithm = "mpa";
   unsigned agents = 50, iterations = 50, runs = 10;
   std::string bounds;
@@ -66,9 +66,9 @@ void run(const TuneArgs& a) {
   if (a.iterations < 1) throw InputError("--iterations: at least 1");
   if (!(a.horizon > 0.0)) throw InputError("--horizon: must be positive");
   if (!(a.dt > 0.0) || a.dt > a.horizon) throw InputError("--dt: must be positive and below the horizon");
-  bool known = false;
+  bool known = a.algorithm == "all";
   for (const std::string& n : tune::algorithm_names()) known = known || n == a.algorithm;
-  if (!known) throw InputError("--algorithm: '" + a.algorithm + "' is not one of mpa, pso, gwo, abc, sa, de, sade, cmaes");
+  if (!known) throw InputError("--algorithm: '" + a.algorithm + "' is not one of mpa, pso, gwo, abc, sa, de, sade, cmaes, all");
 
   tune::StepExperiment e;
   e.horizon_s = a.horizon;
@@ -82,7 +82,8 @@ void run(const TuneArgs& a) {
   if (a.evaluator == "linear") {
     cost = tune::LinearEvaluator(plant, e);
   } else if (a.evaluator == "nonlinear") {
-    if (!a.model.empty()) throw InputError("--model: the nonlinear evaluator tunes the vehicle itself; drop --model");
+    if (!a.model.model.empty() || !a.model.num.empty())
+      throw InputError("--model: the nonlinear evaluator tunes the vehicle itself; drop --model and --num/--den");
     const vehicle::VehicleParams p = a.config.empty() ? vehicle::default_params() : vehicle::load_config(a.config);
     const bool heave = a.axis == "heave";
     cost = tune::NonlinearEvaluator(p, heave ? vehicle::Axis::heave : vehicle::Axis::yaw, e, heave ? 0.5 : 0.5, 1.0,
@@ -90,13 +91,47 @@ void run(const TuneArgs& a) {
   } else {
     throw InputError("--evaluator: '" + a.evaluator + "' is not one of linear, nonlinear");
   }
+  if (a.algorithm == "all") {
+    // The same campaign for every algorithm: the comparison table of equal budgets.
+    nlohmann::json rows = nlohmann::json::array();
+    if (!a.json)
+      fmt::print("{} loop ({}), {} runs x {} agents x {} iterations each ({} evaluations per run), {}\n", a.axis,
+                 describe(a.model, a.axis), a.runs, a.agents, a.iterations, 2ull * a.agents * a.iterations, a.cost);
+    if (!a.json)
+      fmt::print("{:<8} {:>10} {:>10} {:>12} {:>12} {:>10} {:>12} {:>8}\n", "method", "best kp", "best ki", "best", "mean", "std",
+                 "worst", "seconds");
+    for (const std::string& name : tune::algorithm_names()) {
+      tune::CampaignSettings si = s;
+      si.algorithm = name;
+      const auto t0 = std::chrono::steady_clock::now();
+      const tune::CampaignResult r = tune::run_campaign(cost, si);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (a.json) {
+        nlohmann::json j = campaign_json(r, a.convergence);
+        j["algorithm"] = name;
+        j["elapsed_s"] = seconds;
+        rows.push_back(j);
+      } else {
+        fmt::print("{:<8} {:>10.3f} {:>10.3f} {:>12.6g} {:>12.6g} {:>10.3g} {:>12.6g} {:>8.2f}{}\n", name, r.best.kp, r.best.ki,
+                   r.best.cost, r.mean, r.std, r.worst, seconds, r.best_on_bound ? "  on bound" : "");
+      }
+    }
+    if (a.json)
+      std::cout << nlohmann::json{{"settings", {{"axis", a.axis}, {"model", describe(a.model, a.axis)}, {"agents", a.agents},
+                                                {"iterations", a.iterations}, {"runs", a.runs}, {"bounds", {s.lo, s.hi}},
+                                                {"cost", a.cost}, {"seed", a.seed}, {"budget_per_run", 2ull * a.agents * a.iterations}}},
+                                  {"algorithms", rows}}
+                       .dump(2)
+                << "\n";
+    return;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   const tune::CampaignResult r = tune::run_campaign(cost, s);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   if (a.json) {
     nlohmann::json j = campaign_json(r, a.convergence);
-    j["settings"] = {{"axis", a.axis},        {"model", a.model.empty() ? (a.axis == "heave" ? "paper:heave" : "paper:yaw") : a.model},
+    j["settings"] = {{"axis", a.axis},        {"model", describe(a.model, a.axis)},
                      {"algorithm", a.algorithm}, {"agents", a.agents},  {"iterations", a.iterations},
                      {"runs", a.runs},          {"bounds", {s.lo, s.hi}}, {"cost", a.cost},
                      {"horizon_s", a.horizon},  {"dt_s", a.dt},           {"seed", a.seed},
@@ -106,7 +141,7 @@ void run(const TuneArgs& a) {
     return;
   }
   fmt::print("{} on the {} loop ({}), {} runs x {} agents x {} iterations, bounds [{:g}, {:g}], {} over {:g} s\n", a.algorithm,
-             a.axis, a.model.empty() ? (a.axis == "heave" ? "paper:heave" : "paper:yaw") : a.model, a.runs, a.agents, a.iterations,
+             a.axis, describe(a.model, a.axis), a.runs, a.agents, a.iterations,
              s.lo, s.hi, a.cost, a.horizon);
   fmt::print("{:>6} {:>10} {:>10} {:>12} {:>8}\n", "seed", "kp", "ki", a.cost, "evals");
   for (const tune::RunResult& run : r.runs)
@@ -122,8 +157,10 @@ void add_tune(CLI::App& app) {
   auto args = std::make_shared<TuneArgs>();
   CLI::App* sub = app.add_subcommand("tune", "Tune the PI gains of one loop with MPA or a pagmo peer (Table 3)");
   sub->add_option("--axis", args->axis, "heave or yaw")->default_val("heave");
-  sub->add_option("--model", args->model, "Built-in plant (default: paper:heave or paper:yaw)");
-  sub->add_option("--algorithm", args->algorithm, "mpa, pso, gwo, abc, sa, de, sade or cmaes")->default_val("mpa");
+  sub->add_option("--model", args->model.model, "Built-in plant, or an identified model's JSON (default: paper:heave or paper:yaw)");
+  sub->add_option("--num", args->model.num, "Plant numerator, descending powers of s");
+  sub->add_option("--den", args->model.den, "Plant denominator, descending powers of s");
+  sub->add_option("--algorithm", args->algorithm, "mpa, pso, gwo, abc, sa, de, sade, cmaes, or all (a comparison table)")->default_val("mpa");
   sub->add_option("--agents", args->agents, "Population size N")->default_val(50);
   sub->add_option("--iterations", args->iterations, "MPA iterations T (every algorithm gets 2 N T evaluations)")->default_val(50);
   sub->add_option("--runs", args->runs, "Seeded runs (seeds S, S+1, ...)")->default_val(10);

@@ -48,6 +48,16 @@ TEST(TuneCli, PeersAndBadInput) {
   EXPECT_NE(r.err.find("--axis: 'roll'"), std::string::npos);
 }
 
+TEST(TuneCli, AllAlgorithmsAndExplicitPlant) {
+  const auto r = run_cli("tune --algorithm all --num '0.01068' --den '1 1.563 0.3512' --agents 10 --iterations 5 --runs 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["algorithms"].size(), 8u);
+  EXPECT_EQ(j["algorithms"][0]["algorithm"], "mpa");
+  EXPECT_EQ(j["settings"]["model"], "custom");
+  EXPECT_EQ(run_cli("tune --model nothing.json --runs 1").exit_code, 2);
+}
+
 TEST(DesignCli, MprlGivesGainsVerdictsAndContours) {
   const auto r = run_cli("design --method mprl --axis yaw --grid 20 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
