@@ -7,43 +7,23 @@
 
 #include "cli_support.hpp"
 #include "microrov/lti/lti.hpp"
-#include "microrov/vehicle/paper_models.hpp"
+#include "model_option.hpp"
 
 namespace microrov::cli {
 
 namespace {
 
 struct AnalyzeArgs {
-  std::string model;
-  std::string num, den;
-  double ts = 0.0;
+  ModelChoice model;
   std::string pi;
   double horizon = 30.0;
   double settling = 0.02;
   bool json = false;
-  bool num_given = false, den_given = false;
 };
 
 lti::TransferFunction resolve_model(const AnalyzeArgs& a, std::string& label) {
-  if (!a.model.empty()) {
-    if (a.num_given || a.den_given) throw InputError("give either --model or --num/--den, not both");
-    const auto m = vehicle::find_paper_model(a.model);
-    if (!m) {
-      std::string names;
-      for (const auto& pm : vehicle::paper_models()) names += (names.empty() ? "" : ", ") + pm.name;
-      throw InputError("--model: unknown model '" + a.model + "' (built-ins: " + names + ")");
-    }
-    label = m->name;
-    return m->tf;
-  }
-  if (!a.num_given || !a.den_given) throw InputError("give --model NAME, or both --num and --den");
-  const std::vector<double> num = parse_numbers(a.num, "--num");
-  const std::vector<double> den = parse_numbers(a.den, "--den");
-  if (den.front() == 0.0) throw InputError("--den: leading coefficient is zero");
-  if (a.ts < 0.0) throw InputError("--ts: sample time must be >= 0");
-  lti::TransferFunction g(num, den, a.ts);
-  if (!g.is_proper()) throw InputError("--num/--den: model is improper (numerator degree exceeds denominator degree)");
-  label = "custom";
+  const lti::TransferFunction g = plant_from(a.model);
+  label = a.model.model.empty() ? "custom" : a.model.model;
   return g;
 }
 
@@ -159,17 +139,18 @@ void run(const AnalyzeArgs& a) {
 void add_analyze(CLI::App& app) {
   auto args = std::make_shared<AnalyzeArgs>();
   CLI::App* sub = app.add_subcommand("analyze", "Poles, margins and closed-loop step response of a model");
-  sub->add_option("--model", args->model, "Built-in model: paper:heave, paper:yaw, paper:coupled-tf, paper:coupled-armax");
-  CLI::Option* num = sub->add_option("--num", args->num, "Numerator coefficients, descending powers (\"b0 b1 ...\")");
-  CLI::Option* den = sub->add_option("--den", args->den, "Denominator coefficients, descending powers (\"a0 a1 ...\")");
-  sub->add_option("--ts", args->ts, "Sample time in seconds for a discrete --num/--den model (0 = continuous)");
+  sub->add_option("--model", args->model.model,
+                  "Built-in model (paper:heave, paper:yaw, paper:coupled-tf, paper:coupled-armax) or an identified model's JSON");
+  CLI::Option* num = sub->add_option("--num", args->model.num, "Numerator coefficients, descending powers (\"b0 b1 ...\")");
+  CLI::Option* den = sub->add_option("--den", args->model.den, "Denominator coefficients, descending powers (\"a0 a1 ...\")");
+  sub->add_option("--ts", args->model.ts, "Sample time in seconds for a discrete --num/--den model (0 = continuous)");
   sub->add_option("--pi", args->pi, "PI controller gains KP,KI in the loop (unity feedback)");
   sub->add_option("--horizon", args->horizon, "ITAE horizon in seconds")->default_val(30.0);
   sub->add_option("--settling", args->settling, "Settling band as a fraction of the peak error")->default_val(0.02);
   sub->add_flag("--json", args->json, "Print one JSON object");
   sub->callback([args, num, den] {
-    args->num_given = num->count() > 0;
-    args->den_given = den->count() > 0;
+    args->model.num_given = num->count() > 0;
+    args->model.den_given = den->count() > 0;
     run(*args);
   });
 }

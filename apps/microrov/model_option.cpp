@@ -52,18 +52,19 @@ void check_axis(const std::string& axis) {
   if (axis != "heave" && axis != "yaw") throw InputError("--axis: '" + axis + "' is not one of heave, yaw");
 }
 
-lti::TransferFunction plant_for(const ModelChoice& m, const std::string& axis) {
-  check_axis(axis);
-  if (!m.num.empty() || !m.den.empty()) {
+lti::TransferFunction plant_from(const ModelChoice& m) {
+  const bool num = m.num_given || !m.num.empty(), den = m.den_given || !m.den.empty();
+  if (num || den) {
     if (!m.model.empty()) throw InputError("give either --model or --num/--den, not both");
-    if (m.num.empty() || m.den.empty()) throw InputError("--num and --den go together");
-    const std::vector<double> num = parse_numbers(m.num, "--num"), den = parse_numbers(m.den, "--den");
-    if (den.front() == 0.0) throw InputError("--den: leading coefficient is zero");
-    lti::TransferFunction g(num, den);
+    if (!num || !den) throw InputError("give --model NAME, or both --num and --den");
+    const std::vector<double> n = parse_numbers(m.num, "--num"), d = parse_numbers(m.den, "--den");
+    if (d.front() == 0.0) throw InputError("--den: leading coefficient is zero");
+    if (m.ts < 0.0) throw InputError("--ts: sample time must be >= 0");
+    lti::TransferFunction g(n, d, m.ts);
     if (!g.is_proper()) throw InputError("--num/--den: model is improper (numerator degree exceeds denominator degree)");
     return g;
   }
-  if (m.model.empty()) return axis == "heave" ? vehicle::paper_heave() : vehicle::paper_yaw();
+  if (m.model.empty()) throw InputError("give --model NAME, or both --num and --den");
   if (ends_with(m.model, ".json")) return from_identified(m.model);
   const auto pm = vehicle::find_paper_model(m.model);
   if (!pm) {
@@ -72,6 +73,15 @@ lti::TransferFunction plant_for(const ModelChoice& m, const std::string& axis) {
     throw InputError("--model: unknown model '" + m.model + "' (built-ins: " + names + ", or an identified model's .json)");
   }
   return pm->tf;
+}
+
+lti::TransferFunction plant_for(const ModelChoice& m, const std::string& axis) {
+  check_axis(axis);
+  const bool given = !m.model.empty() || m.num_given || m.den_given || !m.num.empty() || !m.den.empty();
+  if (!given) return axis == "heave" ? vehicle::paper_heave() : vehicle::paper_yaw();
+  const lti::TransferFunction g = plant_from(m);
+  if (g.is_discrete()) throw InputError("--ts: tuning needs a continuous plant");
+  return g;
 }
 
 std::string describe(const ModelChoice& m, const std::string& axis) {

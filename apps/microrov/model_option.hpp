@@ -11,10 +11,14 @@ namespace microrov::cli {
 
 struct ModelChoice {
   std::string model;     // "paper:..." or a path ending in .json; empty: the axis's paper model
-  std::string num, den;  // coefficients, descending powers of s
+  std::string num, den;  // coefficients, descending powers of s (of z with ts > 0)
+  double ts = 0.0;
+  bool num_given = false, den_given = false;  // an empty --num "" is given, and an error
 };
 
-// Throws InputError naming the option at fault.
+// The model named or given; throws InputError naming the option at fault, or when none is given.
+lti::TransferFunction plant_from(const ModelChoice& m);
+// As plant_from, with the axis's paper model when nothing is given.
 lti::TransferFunction plant_for(const ModelChoice& m, const std::string& axis);
 std::string describe(const ModelChoice& m, const std::string& axis);
 
