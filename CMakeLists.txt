@@ -26,6 +26,10 @@ find_package(Threads REQUIRED)
 if(MICROROV_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # Under ASan, Eigen switches to its own aligned allocator unless told that malloc aligns (it
+  # does, to 16 bytes, here too). libpagmo was built without ASan and frees the Eigen members of
+  # its algorithms with plain free(): both sides must use the same allocator.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 add_subdirectory(src/lti)
