@@ -9,3 +9,7 @@ microrov_warnings(vehicle_bench)
 add_executable(tune_bench tune_bench.cpp)
 target_link_libraries(tune_bench PRIVATE microrov::tune benchmark::benchmark)
 microrov_warnings(tune_bench)
+
+add_executable(sysid_bench sysid_bench.cpp)
+target_link_libraries(sysid_bench PRIVATE microrov::sysid benchmark::benchmark)
+microrov_warnings(sysid_bench)

@@ -2,9 +2,10 @@ add_executable(microrov
   main.cpp
   analyze.cpp
   simulate.cpp
+  identify.cpp
   tune.cpp
   design.cpp
   model_option.cpp
   cli_support.cpp)
-target_link_libraries(microrov PRIVATE microrov::lti microrov::vehicle microrov::tune CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(microrov PRIVATE microrov::lti microrov::sysid microrov::vehicle microrov::tune CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 microrov_warnings(microrov)

@@ -8,6 +8,7 @@
 #include "analyze.hpp"
 #include "cli_support.hpp"
 #include "design.hpp"
+#include "identify.hpp"
 #include "simulate.hpp"
 #include "tune.hpp"
 
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   microrov::cli::add_analyze(app);
   microrov::cli::add_simulate(app);
+  microrov::cli::add_identify(app);
   microrov::cli::add_tune(app);
   microrov::cli::add_design(app);
   if (argc > 1 && argv[1][0] != '-') {

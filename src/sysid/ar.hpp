@@ -21,8 +21,11 @@ Poly ar_yule_walker(const double* x, std::size_t n, int order);
 std::vector<double> simulate_aux(const Poly& a, const std::vector<Poly>& b, const std::vector<std::vector<double>>& u);
 
 // Basic IV estimate of the ARX parameters with instruments from the auxiliary model (aux_a is
-// stabilised first).
-Eigen::VectorXd iv_arx(const IdData& data, int na, const std::vector<int>& nb, const std::vector<int>& nk, std::size_t n0,
+// stabilised first); phi and y are the regressors and output rows from n0.
+Eigen::VectorXd iv_arx(const IdData& data, const Eigen::MatrixXd& phi, const Eigen::VectorXd& y, int na, std::size_t n0,
                        const Poly& aux_a, const std::vector<Poly>& aux_b, const std::string& label);
+
+// x <- x / C(q) in place from zero initial state, C monic.
+void ar_filter_inplace(const Poly& c, double* x, Eigen::Index n);
 
 }  // namespace microrov::sysid::detail

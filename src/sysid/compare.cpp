@@ -10,7 +10,9 @@ double fit_percent(const std::vector<double>& y, const std::vector<double>& yhat
   if (y.size() < 2) throw std::invalid_argument("fit: at least 2 samples are needed");
   double mean = 0.0;
   for (std::size_t k = 0; k < y.size(); ++k) {
-    if (!std::isfinite(y[k]) || !std::isfinite(yhat[k])) throw std::invalid_argument("fit: sample " + std::to_string(k) + " is not finite");
+    if (!std::isfinite(y[k])) throw std::invalid_argument("fit: measured sample " + std::to_string(k) + " is not finite");
+    if (!std::isfinite(yhat[k]))
+      throw std::invalid_argument("fit: the model output is not finite at sample " + std::to_string(k) + " (an unstable model?)");
     mean += y[k];
   }
   mean /= static_cast<double>(y.size());

@@ -57,7 +57,7 @@ IdData::IdData(std::vector<double> input, std::vector<double> output, double sam
 IdData::IdData(std::vector<std::vector<double>> inputs, std::vector<double> output, double sample_time)
     : u(std::move(inputs)), y(std::move(output)), ts(sample_time) {
   for (std::size_t i = 0; i < u.size(); ++i) {
-    input_names.push_back(u.size() == 1 ? "u" : "u" + std::to_string(i + 1));
+    input_names.push_back(u.size() == 1 ? "u" : std::string("u").append(std::to_string(i + 1)));
     input_units.emplace_back();
   }
   validate();
@@ -96,10 +96,10 @@ std::string unit_from_name(const std::string& column) {
 IdData read_csv(const std::string& path, const std::vector<std::string>& inputs, const std::string& output,
                 const CsvOptions& opt) {
   std::ifstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error(path + ": cannot open for reading");
+  if (!f) throw DataError(path + ": cannot open for reading");
   std::stringstream ss;
   ss << f.rdbuf();
-  if (f.bad()) throw std::runtime_error(path + ": read failed");
+  if (f.bad()) throw DataError(path + ": read failed");
   std::string text = ss.str();
   if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // UTF-8 byte-order mark
   if (inputs.empty()) throw DataError(path + ": no input column given");
@@ -197,12 +197,12 @@ IdData read_csv(const std::string& path, const std::vector<std::string>& inputs,
   if (n < 2) throw DataError(path + ": " + std::to_string(n) + " data rows; at least 2 are needed");
 
   if (t_col >= 0) {
-    const double dt = (t.back() - t.front()) / static_cast<double>(n - 1);
+    const double first = t[1] - t[0];
     // Printed times carry rounding; a real gap or jitter is far larger than 0.1 % of the step.
-    const double tol = 1e-3 * dt;
+    const double tol = 1e-3 * first;
     for (std::size_t k = 1; k < n; ++k) {
       const double step = t[k] - t[k - 1];
-      if (std::abs(step - dt) > tol) {
+      if (std::abs(step - first) > tol) {
         // Report the line of the first offending sample.
         std::size_t seen = 0, line_no = 0;
         for (std::size_t li = header_line + 1; li < lines.size(); ++li) {
@@ -213,10 +213,11 @@ IdData read_csv(const std::string& path, const std::vector<std::string>& inputs,
           }
         }
         throw DataError(path + ":" + std::to_string(line_no) + ": column '" + opt.time_column + "': sample interval " +
-                        fmt_g(step) + " s differs from the mean interval " + fmt_g(dt) +
+                        fmt_g(step) + " s differs from the first, " + fmt_g(first) +
                         " s (the data must be uniformly sampled; resample it first)");
       }
     }
+    const double dt = (t.back() - t.front()) / static_cast<double>(n - 1);
     if (opt.ts > 0.0 && std::abs(opt.ts - dt) > tol)
       throw DataError(path + ": column '" + opt.time_column + "' has a sample interval of " + fmt_g(dt) +
                       " s, not the given " + fmt_g(opt.ts) + " s");

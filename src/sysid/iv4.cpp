@@ -18,12 +18,49 @@ std::vector<double> simulate_aux(const Poly& a, const std::vector<Poly>& b, cons
   return x;
 }
 
-Eigen::VectorXd iv_arx(const IdData& data, int na, const std::vector<int>& nb, const std::vector<int>& nk, std::size_t n0,
+Eigen::VectorXd iv_arx(const IdData& data, const Eigen::MatrixXd& phi, const Eigen::VectorXd& y, int na, std::size_t n0,
                        const Poly& aux_a, const std::vector<Poly>& aux_b, const std::string& label) {
   const std::vector<double> x = simulate_aux(polystab(aux_a), aux_b, data.u);
-  const Eigen::MatrixXd phi = arx_regressors(data.y, data.u, na, nb, nk, n0);
-  const Eigen::MatrixXd z = arx_regressors(x, data.u, na, nb, nk, n0);
-  return iv_solve(z, phi, tail(data.y, n0), data.where(), label);
+  // The instruments are phi with x in place of y: only that block is built.
+  const auto rows = phi.rows();
+  Eigen::MatrixXd zy(rows, na);
+  for (int k = 1; k <= na; ++k) {
+    const double* src = x.data() + n0 - static_cast<std::size_t>(k);
+    double* dst = zy.col(k - 1).data();
+    for (Eigen::Index r = 0; r < rows; ++r) dst[r] = -src[r];
+  }
+  const Eigen::Index d = phi.cols(), nu = d - na;
+  Eigen::MatrixXd m(d, d);
+  Eigen::VectorXd rhs(d), zn(d);
+  m.topRows(na) = zy.transpose() * phi;
+  m.bottomRows(nu) = phi.rightCols(nu).transpose() * phi;
+  rhs.head(na) = zy.transpose() * y;
+  rhs.tail(nu) = phi.rightCols(nu).transpose() * y;
+  const Eigen::VectorXd pn = phi.colwise().norm().transpose();
+  zn.head(na) = zy.colwise().norm().transpose();
+  zn.tail(nu) = pn.tail(nu);
+  return iv_solve_system(m, rhs, zn, pn, data.where(), label);
+}
+
+void ar_filter_inplace(const Poly& c, double* x, Eigen::Index n) {
+  const auto nc = static_cast<Eigen::Index>(c.size()) - 1;
+  if (nc <= 0) return;
+  const Eigen::Index head = std::min(nc, n);
+  for (Eigen::Index t = 1; t < head; ++t)
+    for (Eigen::Index k = 1; k <= t; ++k) x[t] -= c[static_cast<std::size_t>(k)] * x[t - k];
+  if (nc == 1) {
+    const double c1 = c[1];
+    for (Eigen::Index t = head; t < n; ++t) x[t] -= c1 * x[t - 1];
+  } else if (nc == 2) {
+    const double c1 = c[1], c2 = c[2];
+    for (Eigen::Index t = head; t < n; ++t) x[t] -= c1 * x[t - 1] + c2 * x[t - 2];
+  } else {
+    for (Eigen::Index t = head; t < n; ++t) {
+      double acc = x[t];
+      for (Eigen::Index k = 1; k <= nc; ++k) acc -= c[static_cast<std::size_t>(k)] * x[t - k];
+      x[t] = acc;
+    }
+  }
 }
 
 }  // namespace detail
@@ -36,13 +73,13 @@ PolyModel iv4(const IdData& data, const ArxOrders& o) {
   const std::size_t d = m.parameter_count();
 
   // Stage 2.
-  m.set_parameters(detail::iv_arx(data, o.na, o.nb, o.nk, n0, ls.a, ls.b, label));
+  const Eigen::MatrixXd phi = detail::arx_regressors(data.y, data.u, o.na, o.nb, o.nk, n0);
+  const Eigen::VectorXd y0 = detail::tail(data.y, n0);
+  m.set_parameters(detail::iv_arx(data, phi, y0, o.na, n0, ls.a, ls.b, label));
   const Poly a2 = m.a;
   const std::vector<Poly> b2 = m.b;
 
   // Stage 3: AR model of the equation error w = A2 y - B2 u.
-  const Eigen::MatrixXd phi = detail::arx_regressors(data.y, data.u, o.na, o.nb, o.nk, n0);
-  const Eigen::VectorXd y0 = detail::tail(data.y, n0);
   const Eigen::VectorXd w = y0 - phi * m.parameters();
   int nl = o.na;
   for (int v : o.nb) nl += v;

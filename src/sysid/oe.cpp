@@ -88,7 +88,8 @@ class OeProblem : public detail::PemProblem {
 
 }  // namespace
 
-PolyModel oe(const IdData& data, const OeOrders& o, const OeOptions& opt) {
+PolyModel oe(const IdData& data, const OeOrders& o, const PemOptions& opt) {
+  if (o.nf < 0) throw std::invalid_argument("oe: nf must be >= 0");
   detail::check_orders(o.nf, {o.nb}, 0, {o.nk}, "oe");
   PolyModel m = PolyModel::with_orders(Structure::oe, 0, {o.nb}, 0, {o.nf}, {o.nk}, data.ts);
   if (data.inputs() != 1) throw DataError(data.where() + "oe: one input only (the data have " + std::to_string(data.inputs()) + ")");

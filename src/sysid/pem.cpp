@@ -5,6 +5,18 @@
 #include <limits>
 #include <stdexcept>
 
+namespace microrov::sysid {
+
+InitialCondition parse_initial_condition(const std::string& name) {
+  if (name == "zero" || name == "z") return InitialCondition::zero;
+  if (name == "estimate" || name == "e") return InitialCondition::estimate;
+  throw std::invalid_argument("unknown initial condition '" + name + "' (use zero or estimate)");
+}
+
+const char* to_string(InitialCondition ic) { return ic == InitialCondition::zero ? "zero" : "estimate"; }
+
+}  // namespace microrov::sysid
+
 namespace microrov::sysid::detail {
 
 using Eigen::MatrixXd;
@@ -53,7 +65,9 @@ PemResult minimise(PemProblem& problem, VectorXd theta, const SearchOptions& opt
       break;
     }
     problem.gradient(theta, eps, psi);
-    const MatrixXd g_mat = psi.transpose() * psi;
+    MatrixXd g_mat = MatrixXd::Zero(psi.cols(), psi.cols());
+    g_mat.selfadjointView<Eigen::Lower>().rankUpdate(psi.transpose());
+    g_mat = g_mat.selfadjointView<Eigen::Lower>();
     const VectorXd g = psi.transpose() * eps;
     // Scale to a unit diagonal so that parameters of very different size are treated alike.
     VectorXd scale = g_mat.diagonal().cwiseSqrt();
@@ -124,9 +138,9 @@ PemResult minimise(PemProblem& problem, VectorXd theta, const SearchOptions& opt
     }
   }
   problem.gradient(theta, eps, psi);
-  r.theta = theta;
-  r.eps = eps;
-  r.psi = psi;
+  r.theta = std::move(theta);
+  r.eps = std::move(eps);
+  r.psi = std::move(psi);
   return r;
 }
 

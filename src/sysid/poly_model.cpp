@@ -34,7 +34,7 @@ PolyModel PolyModel::with_orders(Structure s, int na, const std::vector<int>& nb
     if (nfi < 0) throw std::invalid_argument("nf must be >= 0");
     m.f.emplace_back(static_cast<std::size_t>(nfi) + 1, 0.0);
     m.f.back()[0] = 1.0;
-    m.input_names.push_back(nb.size() == 1 ? "u" : "u" + std::to_string(i + 1));
+    m.input_names.push_back(nb.size() == 1 ? "u" : std::string("u").append(std::to_string(i + 1)));
   }
   return m;
 }
@@ -70,13 +70,19 @@ void PolyModel::set_parameters(const Eigen::VectorXd& th) {
 
 std::vector<std::string> PolyModel::parameter_names() const {
   std::vector<std::string> n;
-  auto suffix = [&](std::size_t i) { return inputs() > 1 ? "(" + input_names[i] + ")" : std::string(); };
-  for (int k = 1; k <= na(); ++k) n.push_back("a" + std::to_string(k));
+  // std::string::append throughout: GCC 12 warns falsely (-Wrestrict) on "x" + std::string.
+  auto name = [&](char letter, int k, std::size_t input, bool per_input) {
+    std::string s(1, letter);
+    s.append(std::to_string(k));
+    if (per_input && inputs() > 1) s.append("(").append(input_names[input]).append(")");
+    return s;
+  };
+  for (int k = 1; k <= na(); ++k) n.push_back(name('a', k, 0, false));
   for (std::size_t i = 0; i < inputs(); ++i)
-    for (int k = 1; k <= nb(i); ++k) n.push_back("b" + std::to_string(k) + suffix(i));
-  for (int k = 1; k <= nc(); ++k) n.push_back("c" + std::to_string(k));
+    for (int k = 1; k <= nb(i); ++k) n.push_back(name('b', k, i, true));
+  for (int k = 1; k <= nc(); ++k) n.push_back(name('c', k, 0, false));
   for (std::size_t i = 0; i < inputs(); ++i)
-    for (int k = 1; k <= nf(i); ++k) n.push_back("f" + std::to_string(k) + suffix(i));
+    for (int k = 1; k <= nf(i); ++k) n.push_back(name('f', k, i, true));
   return n;
 }
 
@@ -136,7 +142,10 @@ lti::TransferFunction PolyModel::noise_tf() const { return lti::TransferFunction
 
 std::string PolyModel::label() const {
   std::string s = std::string(to_string(structure)) + " [";
-  auto add = [&](int v) { s += (s.back() == '[' ? "" : " ") + std::to_string(v); };
+  auto add = [&](int v) {
+    if (s.back() != '[') s.push_back(' ');
+    s.append(std::to_string(v));
+  };
   if (structure == Structure::oe) {
     for (std::size_t i = 0; i < inputs(); ++i) add(nb(i));
     for (std::size_t i = 0; i < inputs(); ++i) add(nf(i));

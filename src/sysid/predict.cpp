@@ -6,14 +6,6 @@
 
 namespace microrov::sysid {
 
-InitialCondition parse_initial_condition(const std::string& name) {
-  if (name == "zero" || name == "z") return InitialCondition::zero;
-  if (name == "estimate" || name == "e") return InitialCondition::estimate;
-  throw std::invalid_argument("unknown initial condition '" + name + "' (use zero or estimate)");
-}
-
-const char* to_string(InitialCondition ic) { return ic == InitialCondition::zero ? "zero" : "estimate"; }
-
 namespace {
 
 // One term num/den applied to a signal.

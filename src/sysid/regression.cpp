@@ -13,21 +13,42 @@ std::size_t arx_start(int na, const std::vector<int>& nb, const std::vector<int>
 }
 
 Eigen::MatrixXd arx_regressors(const std::vector<double>& y, const std::vector<std::vector<double>>& u, int na,
-                               const std::vector<int>& nb, const std::vector<int>& nk, std::size_t n0) {
+                               const std::vector<int>& nb, const std::vector<int>& nk, std::size_t n0, Eigen::Index extra_cols) {
   const std::size_t n = y.size();
   Eigen::Index d = na;
   for (int v : nb) d += v;
   const auto rows = static_cast<Eigen::Index>(n - n0);
-  Eigen::MatrixXd phi(rows, d);
+  Eigen::MatrixXd phi(rows, d + extra_cols);
   Eigen::Index col = 0;
-  for (int k = 1; k <= na; ++k, ++col)
-    for (Eigen::Index r = 0; r < rows; ++r) phi(r, col) = -y[n0 + static_cast<std::size_t>(r) - static_cast<std::size_t>(k)];
+  for (int k = 1; k <= na; ++k, ++col) {
+    const double* src = y.data() + n0 - static_cast<std::size_t>(k);
+    double* dst = phi.col(col).data();
+    for (Eigen::Index r = 0; r < rows; ++r) dst[r] = -src[r];
+  }
   for (std::size_t i = 0; i < u.size(); ++i)
     for (int k = 0; k < nb[i]; ++k, ++col) {
-      const auto lag = static_cast<std::size_t>(nk[i] + k);
-      for (Eigen::Index r = 0; r < rows; ++r) phi(r, col) = u[i][n0 + static_cast<std::size_t>(r) - lag];
+      const double* src = u[i].data() + n0 - static_cast<std::size_t>(nk[i] + k);
+      std::copy(src, src + rows, phi.col(col).data());
     }
   return phi;
+}
+
+Eigen::VectorXd ls_normal(const Eigen::MatrixXd& phi, const Eigen::VectorXd& y, const std::string& where, const std::string& label) {
+  const Eigen::Index d = phi.cols();
+  Eigen::MatrixXd g = Eigen::MatrixXd::Zero(d, d);
+  g.selfadjointView<Eigen::Lower>().rankUpdate(phi.transpose());
+  g = g.selfadjointView<Eigen::Lower>();
+  const Eigen::VectorXd rhs = phi.transpose() * y;
+  Eigen::VectorXd s = g.diagonal().cwiseSqrt();
+  for (Eigen::Index j = 0; j < d; ++j)
+    if (!(s(j) > 0.0)) throw DataError(where + "the data do not determine " + label + ": a regressor is identically zero");
+  const Eigen::MatrixXd gs = s.cwiseInverse().asDiagonal() * g * s.cwiseInverse().asDiagonal();
+  Eigen::LDLT<Eigen::MatrixXd> ldlt(gs);
+  const Eigen::VectorXd dd = ldlt.vectorD();
+  if (ldlt.info() != Eigen::Success || !(dd.minCoeff() > 1e-13 * dd.maxCoeff()))
+    throw DataError(where + "the data do not determine " + label +
+                    ": the regressors are linearly dependent (input not persistently exciting, or orders too high)");
+  return ldlt.solve(rhs.cwiseQuotient(s)).cwiseQuotient(s);
 }
 
 void check_orders(int na, const std::vector<int>& nb, int nc, const std::vector<int>& nk, const std::string& what) {
@@ -38,7 +59,8 @@ void check_orders(int na, const std::vector<int>& nb, int nc, const std::vector<
   for (std::size_t i = 0; i < nb.size(); ++i) {
     if (nb[i] < 1) throw std::invalid_argument(what + ": nb must be >= 1 (the number of B coefficients)");
     if (nk[i] < 0) throw std::invalid_argument(what + ": nk must be >= 0");
-    if (nb[i] > 1000 || nk[i] > 100000 || na > 1000 || nc > 1000) throw std::invalid_argument(what + ": orders are unreasonably large");
+    if (nb[i] > 200 || nk[i] > 10000 || na > 200 || nc > 200)
+      throw std::invalid_argument(what + ": orders above 200 (or a delay above 10000 samples) are not supported");
   }
 }
 
@@ -71,10 +93,13 @@ namespace microrov::sysid::detail {
 
 Eigen::VectorXd iv_solve(const Eigen::MatrixXd& z, const Eigen::MatrixXd& phi, const Eigen::VectorXd& y, const std::string& where,
                          const std::string& label) {
-  const Eigen::MatrixXd m = z.transpose() * phi;
-  const Eigen::VectorXd rhs = z.transpose() * y;
+  return iv_solve_system(z.transpose() * phi, z.transpose() * y, z.colwise().norm().transpose(),
+                         phi.colwise().norm().transpose(), where, label);
+}
+
+Eigen::VectorXd iv_solve_system(const Eigen::MatrixXd& m, const Eigen::VectorXd& rhs, Eigen::VectorXd rs, Eigen::VectorXd cs,
+                                const std::string& where, const std::string& label) {
   // Equilibrate rows and columns: regressors of y and u can differ by orders of magnitude.
-  Eigen::VectorXd rs = z.colwise().norm().transpose(), cs = phi.colwise().norm().transpose();
   for (Eigen::Index j = 0; j < rs.size(); ++j) {
     if (!(rs(j) > 0.0)) rs(j) = 1.0;
     if (!(cs(j) > 0.0)) cs(j) = 1.0;

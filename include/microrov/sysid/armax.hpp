@@ -32,9 +32,13 @@ PolyModel armax_initial(const IdData& data, const ArmaxOrders& orders);
 
 // The start above, then minimisation of the mean squared one-step prediction error
 //   eps(t) = [A(q) y(t) - B(q) u(t)] / C(q)
-// over t = n0 .. N-1 (n0 = max(na, nk + nb - 1); earlier eps taken as 0) by Gauss-Newton with
-// Levenberg-Marquardt fallback; the gradient is the regressor filtered by 1/C. C is kept stable
-// by reflecting any root that leaves the unit circle. Covariance lambda (Psi' Psi)^-1.
-PolyModel armax(const IdData& data, const ArmaxOrders& orders, const SearchOptions& search = {});
+// over t = n0 .. N-1 (n0 = max(na, nk + nb - 1)) by Gauss-Newton with Levenberg-Marquardt
+// fallback; the gradient is the regressor filtered by 1/C. C is kept stable by reflecting any
+// root that leaves the unit circle. With InitialCondition::estimate (the default) the nc initial
+// conditions of the 1/C recursion are estimated with the parameters: a lightly damped C makes
+// the start-up transient of a zero start large enough to bias the estimate by several standard
+// deviations. zero: eps before n0 is taken as 0. Covariance lambda (Psi' Psi)^-1 (its block of
+// A, B and C).
+PolyModel armax(const IdData& data, const ArmaxOrders& orders, const PemOptions& opt = {});
 
 }  // namespace microrov::sysid

@@ -55,11 +55,12 @@ struct CsvOptions {
 // Selects the named columns. Fields of other columns are not parsed (they may be empty). Throws
 // DataError naming file, line and column for: a missing column, a row with the wrong number of
 // fields, an empty or non-numeric field, NaN/Inf, time that does not increase or is not uniform,
-// fewer than two samples. Throws std::runtime_error if the file cannot be read.
+// fewer than two samples, a file that cannot be read.
 IdData read_csv(const std::string& path, const std::vector<std::string>& inputs, const std::string& output,
                 const CsvOptions& opt = {});
 
 // Writes t, the inputs and the output (17 significant digits, so a read gives the same numbers).
+// Throws std::runtime_error if the file cannot be written.
 void write_csv(const IdData& data, const std::string& path);
 
 // Unit from a column name's SI suffix, as the telemetry names them: "depth_m" -> "m",

@@ -17,18 +17,12 @@ struct OeOrders {
   int nk = 1;
 };
 
-struct OeOptions {
-  // estimate: the max(nf, nb + nk - 1) initial conditions are estimated jointly with B and F (and
-  // counted in the parameters d of FPE/AIC, as MATLAB counts them).
-  InitialCondition initial_condition = InitialCondition::estimate;
-  SearchOptions search;
-};
-
-// Start: iv4 [nf nb nk] with F stabilised (least squares if iv4 fails); then Gauss-Newton /
+// With InitialCondition::estimate, max(nf, nb + nk - 1) initial conditions are estimated
+// jointly with B and F. Start: iv4 [nf nb nk] with F stabilised (least squares if iv4 fails); then Gauss-Newton /
 // Levenberg-Marquardt on the simulation error over all samples, with the exact gradients
 //   d yhat/d b_k = u(t-nk-k+1)/F,  d yhat/d f_k = -yhat(t-k)/F.
 // Steps that would make F unstable are shortened. Covariance lambda (Psi' Psi)^-1 (the part of
 // B and F).
-PolyModel oe(const IdData& data, const OeOrders& orders, const OeOptions& opt = {});
+PolyModel oe(const IdData& data, const OeOrders& orders, const PemOptions& opt = {});
 
 }  // namespace microrov::sysid

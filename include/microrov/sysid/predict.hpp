@@ -11,11 +11,8 @@
 
 namespace microrov::sysid {
 
-// zero: signals before the first sample are taken as zero. estimate: the predictor's initial
-// state is chosen by least squares to best fit the measured output (MATLAB's 'estimate').
-enum class InitialCondition { zero, estimate };
-InitialCondition parse_initial_condition(const std::string& name);  // "zero"/"z", "estimate"/"e"
-const char* to_string(InitialCondition ic);
+// InitialCondition::estimate chooses the predictor's initial state by least squares to best fit
+// the measured output (MATLAB's 'estimate'); zero takes the signals before the record as zero.
 
 // MATLAB's Inf horizon: pure simulation from the inputs.
 inline constexpr int infinite_horizon = std::numeric_limits<int>::max();

@@ -9,6 +9,14 @@
 
 namespace microrov::sysid {
 
+// How the signals before the first sample are treated. zero: as zero (for the polynomial
+// predictors, the first n0 samples serve as initial conditions). estimate: the predictor's initial
+// state is estimated from the data with the model (MATLAB's 'estimate'); where an estimator does
+// this, the estimated initial conditions count in the parameters d of FPE and AIC.
+enum class InitialCondition { zero, estimate };
+InitialCondition parse_initial_condition(const std::string& name);  // "zero"/"z", "estimate"/"e"
+const char* to_string(InitialCondition ic);
+
 // automatic: each iteration tries the Gauss-Newton direction (bisected up to 10 times), then
 // Levenberg-Marquardt with growing damping, as MATLAB's 'auto'.
 enum class SearchMethod { automatic, gauss_newton, levenberg_marquardt };
@@ -19,6 +27,12 @@ struct SearchOptions {
   // this fraction of the loss (MATLAB's Tolerance, 0.01). That last step is still taken.
   double tolerance = 0.01;
   SearchMethod method = SearchMethod::automatic;
+};
+
+// Options of the prediction-error estimators (armax, oe).
+struct PemOptions {
+  InitialCondition initial_condition = InitialCondition::estimate;
+  SearchOptions search;
 };
 
 // What one iteration did.

@@ -1,0 +1,447 @@
+#include "identify.hpp"
+
+#include <fmt/core.h>
+
+#include <charconv>
+#include <cmath>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
+#include "microrov/lti/lti.hpp"
+#include "microrov/sysid/sysid.hpp"
+
+namespace microrov::cli {
+
+namespace {
+
+using nlohmann::json;
+
+struct IdentifyArgs {
+  std::string data, input, output, model, orders;
+  double ts = 0.0;
+  std::string validate;
+  std::string time_column = "t";
+  std::string detrend = "linear";
+  std::string initial_condition = "estimate";
+  std::string criterion = "aic";
+  int max_iterations = 20;
+  double tolerance = 0.01;
+  int max_lag = 25;
+  bool json = false;
+};
+
+std::vector<std::string> split_names(const std::string& text, const std::string& what) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : text + ",") {
+    if (c == ',') {
+      if (cur.empty()) throw InputError(what + ": empty column name in '" + text + "'");
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != ' ') {
+      cur.push_back(c);
+    }
+  }
+  return out;
+}
+
+int parse_order(const std::string& token) {
+  int v = 0;
+  const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
+  if (ec != std::errc() || ptr != token.data() + token.size() || v < 0)
+    throw InputError("--orders: '" + token + "' is not a non-negative whole number");
+  return v;
+}
+
+// "3,2,2,1" or with ranges "1:4,1:3,1".
+std::vector<sysid::OrderRange> parse_orders(const std::string& text) {
+  std::vector<sysid::OrderRange> out;
+  std::string tok;
+  auto flush = [&] {
+    if (tok.empty()) return;
+    const auto colon = tok.find(':');
+    if (colon == std::string::npos) {
+      const int v = parse_order(tok);
+      out.push_back({v, v});
+    } else {
+      const int lo = parse_order(tok.substr(0, colon)), hi = parse_order(tok.substr(colon + 1));
+      if (hi < lo) throw InputError("--orders: range '" + tok + "' is empty");
+      out.push_back({lo, hi});
+    }
+    tok.clear();
+  };
+  for (char c : text) {
+    if (c == ',' || c == ' ') flush();
+    else tok.push_back(c);
+  }
+  flush();
+  if (out.empty()) throw InputError("--orders: no orders given");
+  return out;
+}
+
+json poly_json(const lti::Poly& p) { return json(p); }
+
+json std_json(const lti::Poly& p) {
+  json a = json::array();
+  for (double v : p) a.push_back(number(v));
+  return a;
+}
+
+// SISO: the polynomial itself; several inputs: one per input.
+json per_input(const std::vector<lti::Poly>& ps, bool std_dev) {
+  if (ps.size() == 1) return std_dev ? std_json(ps[0]) : poly_json(ps[0]);
+  json a = json::array();
+  for (const lti::Poly& p : ps) a.push_back(std_dev ? std_json(p) : poly_json(p));
+  return a;
+}
+
+json tf_json(const lti::TransferFunction& g) {
+  return {{"num", g.num()},
+          {"den", g.den()},
+          {"poles", complex_list(lti::poles(g))},
+          {"zeros", complex_list(lti::zeros(g))},
+          {"dcgain", number(lti::dcgain(g))}};
+}
+
+json resid_json(const sysid::ResidResult& r, std::size_t inputs) {
+  json j{{"acf_pass", r.acf_pass},
+         {"ccf_pass", r.ccf_pass},
+         {"bound", r.acf_bound},
+         {"lags", r.lags},
+         {"acf", r.acf},
+         {"acf_violations", r.acf_violations},
+         {"max_abs_acf", r.max_abs_acf},
+         {"confidence", 0.99},
+         {"samples", r.samples}};
+  if (inputs == 1) {
+    j["ccf"] = r.ccf[0];
+    j["ccf_bound"] = r.ccf_bound[0];
+    j["ccf_violations"] = r.ccf_violations[0];
+    j["ccf_violations_positive_lags"] = r.ccf_violations_positive[0];
+  } else {
+    j["ccf"] = r.ccf;
+    j["ccf_bound"] = r.ccf_bound;
+    j["ccf_violations"] = r.ccf_violations;
+    j["ccf_violations_positive_lags"] = r.ccf_violations_positive;
+  }
+  return j;
+}
+
+std::string poly_text(const lti::Poly& p, const char* var) {
+  std::string s;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const double c = p[k];
+    if (c == 0.0 && p.size() > 1) continue;
+    const std::string mag = fmt::format("{:.5g}", std::abs(c));
+    const std::string term = k == 0 ? mag : fmt::format("{} {}^-{}", mag, var, k);
+    if (s.empty()) s = (c < 0 ? "-" : "") + term;
+    else s += (c < 0 ? " - " : " + ") + term;
+  }
+  return s.empty() ? "0" : s;
+}
+
+std::string resid_text(const sysid::ResidResult& r) {
+  std::string s = fmt::format("ACF {} ({} of {} lags outside +/-{:.4g})", r.acf_pass ? "pass" : "FAIL", r.acf_violations,
+                              r.lags.size() / 2, r.acf_bound);
+  for (std::size_t i = 0; i < r.ccf.size(); ++i)
+    s += fmt::format(", CCF {} ({} of {} lags outside +/-{:.4g})", r.ccf_violations[i] == 0 ? "pass" : "FAIL",
+                     r.ccf_violations[i], r.lags.size(), r.ccf_bound[i]);
+  return s;
+}
+
+sysid::IdData load(const std::string& path, const std::vector<std::string>& inputs, const IdentifyArgs& a,
+                   sysid::DetrendType dt, sysid::Trend& trend) {
+  sysid::CsvOptions co;
+  co.time_column = a.time_column;
+  co.ts = a.ts;
+  const sysid::IdData raw = sysid::read_csv(path, inputs, a.output, co);
+  sysid::require_excitation(raw);  // before detrending, so that a constant input is named as such
+  return sysid::detrend(raw, dt, &trend);
+}
+
+void run(const IdentifyArgs& a) {
+  if (a.data.empty()) throw InputError("--data: a CSV file is required");
+  if (a.ts < 0.0 || !std::isfinite(a.ts)) throw InputError("--ts: the sample time must be positive");
+  if (a.max_iterations < 0) throw InputError("--max-iterations: must be >= 0");
+  if (!(a.tolerance >= 0.0)) throw InputError("--tolerance: must be >= 0");
+  if (a.max_lag < 1) throw InputError("--max-lag: must be >= 1");
+  sysid::ModelType type;
+  sysid::DetrendType dt;
+  sysid::EstimateOptions opt;
+  sysid::Criterion criterion;
+  try {
+    type = sysid::parse_model_type(a.model);
+    dt = sysid::parse_detrend(a.detrend);
+    opt.initial_condition = sysid::parse_initial_condition(a.initial_condition);
+    criterion = sysid::parse_criterion(a.criterion);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+  opt.search.max_iterations = a.max_iterations;
+  opt.search.tolerance = a.tolerance;
+  const std::vector<std::string> inputs = split_names(a.input, "--input");
+  if ((type == sysid::ModelType::oe || type == sysid::ModelType::tf) && inputs.size() != 1)
+    throw InputError("--input: " + a.model + " models take one input");
+  const std::vector<sysid::OrderRange> ranges = parse_orders(a.orders);
+
+  sysid::Trend trend, vtrend;
+  const sysid::IdData est = load(a.data, inputs, a, dt, trend);
+  std::optional<sysid::IdData> val;
+  if (!a.validate.empty()) {
+    val = load(a.validate, inputs, a, dt, vtrend);
+    if (std::abs(val->ts - est.ts) > 1e-6 * est.ts)
+      throw InputError(a.validate + ": sample time " + fmt::format("{:g}", val->ts) + " s differs from " + a.data + "'s " +
+                       fmt::format("{:g}", est.ts) + " s");
+  }
+  if (criterion == sysid::Criterion::validation && !val) throw InputError("--criterion validation needs --validate");
+
+  // An order range means: search, then keep the best.
+  std::vector<int> orders;
+  std::vector<sysid::OrderCandidate> search;
+  bool ranged = false;
+  for (const sysid::OrderRange& r : ranges) ranged = ranged || r.hi > r.lo;
+  if (ranged) {
+    try {
+      search = sysid::select_order(type, est, val ? &*val : nullptr, ranges, criterion, opt);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("--orders: ") + e.what());
+    }
+    if (search.empty() || !search.front().error.empty())
+      throw InputError("--orders: no candidate could be estimated" +
+                       (search.empty() ? std::string() : " (" + search.front().error + ")"));
+    orders = search.front().orders;
+  } else {
+    for (const sysid::OrderRange& r : ranges) orders.push_back(r.lo);
+  }
+  const sysid::Identified m = sysid::estimate(type, est, orders, opt);
+  const sysid::EstimationReport& rep = m.report();
+  // A model whose simulation diverges has no fit: reported as null, not as a failure to identify.
+  auto fit = [&](const sysid::IdData& d, int horizon) -> std::optional<double> {
+    try {
+      return sysid::compare(m, d, horizon).fit_pct;
+    } catch (const std::invalid_argument&) {
+      return std::nullopt;
+    }
+  };
+  const std::optional<double> fit_sim = fit(est, sysid::infinite_horizon), fit_1 = fit(est, 1);
+  sysid::ResidOptions ro;
+  ro.max_lag = a.max_lag;
+  const sysid::ResidResult res = sysid::resid(m, est, ro);
+
+  // Discrete and continuous forms.
+  sysid::PolyModel pm = m.poly ? *m.poly : sysid::to_discrete(*m.tf, est.ts);
+  std::vector<sysid::ContinuousModel> cont;
+  std::string cont_error;
+  if (m.tf) {
+    cont.push_back({m.tf->tf(), 0.0, false});
+  } else {
+    try {
+      for (std::size_t i = 0; i < pm.inputs(); ++i) cont.push_back(sysid::to_continuous(pm, i));
+    } catch (const std::exception& e) {
+      cont.clear();
+      cont_error = e.what();
+    }
+  }
+
+  std::optional<double> vfit_sim, vfit_1;
+  std::optional<sysid::ResidResult> vres;
+  if (val) {
+    vfit_sim = fit(*val, sysid::infinite_horizon);
+    vfit_1 = fit(*val, 1);
+    vres = sysid::resid(m, *val, ro);
+  }
+
+  std::vector<std::string> names;
+  Eigen::VectorXd values, stds;
+  if (m.poly) {
+    names = m.poly->parameter_names();
+    values = m.poly->parameters();
+    stds = m.poly->standard_deviations();
+  } else {
+    for (int j = 0; j <= m.tf->nz(); ++j) names.push_back("num" + std::to_string(j));
+    for (int i = 1; i <= m.tf->np(); ++i) names.push_back("den" + std::to_string(i));
+    values = m.tf->parameters();
+    stds = m.tf->standard_deviations();
+  }
+
+  if (a.json) {
+    json j;
+    j["data"] = {{"file", a.data},     {"input", inputs},         {"output", a.output}, {"samples", est.size()},
+                 {"ts", est.ts},       {"detrend", sysid::to_string(dt)}};
+    json model{{"type", a.model}, {"orders", orders}, {"order_names", sysid::order_names(type)}, {"ts", pm.ts},
+               {"A", poly_json(pm.a)}, {"B", per_input(pm.b, false)}, {"C", poly_json(pm.c)}, {"nk", pm.nk},
+               {"noise_variance", number(m.poly ? m.poly->noise_variance : m.tf->noise_variance)}};
+    if (type == sysid::ModelType::oe || type == sysid::ModelType::tf) model["F"] = per_input(pm.f, false);
+    if (m.poly) {
+      model["A_std"] = std_json(m.poly->a_std());
+      model["B_std"] = per_input(m.poly->b_std(), true);
+      model["C_std"] = std_json(m.poly->c_std());
+      if (type == sysid::ModelType::oe) model["F_std"] = per_input(m.poly->f_std(), true);
+    }
+    model["poles"] = complex_list(lti::poles(pm.input_tf(0)));
+    if (cont.empty()) {
+      model["continuous"] = nullptr;
+      model["continuous_error"] = cont_error;
+    } else {
+      auto cj = [&](const sysid::ContinuousModel& c) {
+        json x = tf_json(c.tf);
+        x["iodelay"] = c.iodelay_s;
+        x["states_added"] = c.states_added;
+        if (m.tf) {
+          x["num_std"] = std_json(m.tf->num_std());
+          x["den_std"] = std_json(m.tf->den_std());
+        }
+        return x;
+      };
+      if (cont.size() == 1) {
+        model["continuous"] = cj(cont[0]);
+      } else {
+        json arr = json::array();
+        for (const auto& c : cont) arr.push_back(cj(c));
+        model["continuous"] = arr;
+      }
+    }
+    j["model"] = model;
+    json params = json::array();
+    for (std::size_t k = 0; k < names.size(); ++k)
+      params.push_back({{"name", names[k]},
+                        {"value", values(static_cast<Eigen::Index>(k))},
+                        {"std", number(stds(static_cast<Eigen::Index>(k)))}});
+    j["parameters"] = params;
+    json hist = json::array();
+    for (const auto& h : rep.history)
+      hist.push_back({{"iteration", h.iteration},
+                      {"loss", h.loss},
+                      {"expected_improvement_pct", h.expected_improvement_pct},
+                      {"step", h.step_norm},
+                      {"direction", h.direction}});
+    j["estimation"] = {{"method", rep.method},
+                       {"initial_condition", rep.initial_condition},
+                       {"termination", rep.termination},
+                       {"iterations", rep.iterations},
+                       {"initial_loss", number(rep.initial_loss)},
+                       {"history", hist},
+                       {"samples", rep.samples},
+                       {"parameters", rep.parameters},
+                       {"loss", number(rep.criteria.loss)},
+                       {"mse", number(rep.criteria.loss)},
+                       {"fpe", number(rep.criteria.fpe)},
+                       {"aic", number(rep.criteria.aic)},
+                       {"naic", number(rep.criteria.naic)},
+                       {"aicc", number(rep.criteria.aicc)},
+                       {"bic", number(rep.criteria.bic)},
+                       {"fit_pct_prediction", rep.fit_pct}};
+    j["fit_pct"] = number(fit_sim);
+    j["fit_pct_1step"] = number(fit_1);
+    j["resid"] = resid_json(res, inputs.size());
+    j["resid"]["max_lag"] = a.max_lag;
+    if (val) {
+      j["validation"] = {{"file", a.validate},
+                         {"samples", val->size()},
+                         {"fit_pct", number(vfit_sim)},
+                         {"fit_pct_1step", number(vfit_1)},
+                         {"resid", resid_json(*vres, inputs.size())}};
+    } else {
+      j["validation"] = nullptr;
+    }
+    if (ranged) {
+      json cands = json::array();
+      for (const auto& c : search) {
+        json x{{"orders", c.orders}};
+        if (c.error.empty()) {
+          x.update({{"loss", number(c.criteria.loss)},
+                    {"fpe", number(c.criteria.fpe)},
+                    {"aic", number(c.criteria.aic)},
+                    {"bic", number(c.criteria.bic)},
+                    {"fit_pct", c.fit_pct},
+                    {"validation_fit_pct", c.validation_fit_pct ? json(*c.validation_fit_pct) : json(nullptr)}});
+        } else {
+          x["error"] = c.error;
+        }
+        cands.push_back(x);
+      }
+      j["order_search"] = {{"criterion", sysid::to_string(criterion)}, {"candidates", cands}};
+    }
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+
+  std::string in_list;
+  for (const auto& n : inputs) in_list += (in_list.empty() ? "" : ", ") + n;
+  fmt::print("data        {}: {} -> {}, {} samples, Ts = {:g} s, detrend {}\n", a.data, in_list, a.output, est.size(), est.ts,
+             sysid::to_string(dt));
+  if (ranged) {
+    fmt::print("order search by {} ({} candidates), best first:\n", sysid::to_string(criterion), search.size());
+    for (std::size_t k = 0; k < search.size() && k < 10; ++k) {
+      const auto& c = search[k];
+      std::string o;
+      for (int v : c.orders) o += (o.empty() ? "" : " ") + std::to_string(v);
+      if (!c.error.empty()) fmt::print("  [{}]  failed: {}\n", o, c.error);
+      else
+        fmt::print("  [{}]  AIC {:.6g}  FPE {:.4g}  fit {:.1f} %{}\n", o, c.criteria.aic, c.criteria.fpe, c.fit_pct,
+                   c.validation_fit_pct ? fmt::format("  validation {:.1f} %", *c.validation_fit_pct) : std::string());
+    }
+  }
+  std::string o;
+  for (int v : orders) o += (o.empty() ? "" : " ") + std::to_string(v);
+  fmt::print("model       {} [{}] ({})\n", a.model, o, sysid::order_names(type));
+  fmt::print("method      {}\n", rep.method);
+  if (!rep.termination.empty()) fmt::print("            {} iterations: {}\n", rep.iterations, rep.termination);
+  if (m.poly) {
+    fmt::print("  A(z) = {}\n", poly_text(pm.a, "z"));
+    for (std::size_t i = 0; i < pm.inputs(); ++i)
+      fmt::print("  B{}(z) = {}\n", pm.inputs() > 1 ? std::to_string(i + 1) : std::string(), poly_text(pm.b[i], "z"));
+    if (pm.nc() > 0) fmt::print("  C(z) = {}\n", poly_text(pm.c, "z"));
+    for (std::size_t i = 0; i < pm.inputs(); ++i)
+      if (pm.nf(i) > 0) fmt::print("  F(z) = {}\n", poly_text(pm.f[i], "z"));
+  }
+  fmt::print("parameters  {:>14} {:>14}\n", "value", "std dev");
+  for (std::size_t k = 0; k < names.size(); ++k)
+    fmt::print("  {:<10}{:>14.6g} {:>14.4g}\n", names[k], values(static_cast<Eigen::Index>(k)), stds(static_cast<Eigen::Index>(k)));
+  if (cont.empty()) fmt::print("continuous  none: {}\n", cont_error);
+  for (std::size_t i = 0; i < cont.size(); ++i) {
+    fmt::print("continuous  G{}(s) = {}{}\n", cont.size() > 1 ? std::to_string(i + 1) : std::string(), cont[i].tf.to_string(),
+               cont[i].iodelay_s > 0 ? fmt::format("  with delay {:g} s", cont[i].iodelay_s) : std::string());
+  }
+  auto pct = [](const std::optional<double>& f) {
+    if (!f) return std::string("none (output diverges)");
+    return std::abs(*f) < 1e6 ? fmt::format("{:.2f} %", *f) : fmt::format("{:.3g} % (unstable model?)", *f);
+  };
+  fmt::print("fit         {} simulation, {} one-step prediction (estimation data)\n", pct(fit_sim), pct(fit_1));
+  fmt::print("loss        V = {:.6g}, FPE = {:.6g}, AIC = {:.6g}, BIC = {:.6g} (N = {}, d = {})\n", rep.criteria.loss,
+             rep.criteria.fpe, rep.criteria.aic, rep.criteria.bic, rep.samples, rep.parameters);
+  fmt::print("resid       {}\n", resid_text(res));
+  if (val) {
+    fmt::print("validation  {}: {} simulation, {} one-step prediction\n", a.validate, pct(vfit_sim), pct(vfit_1));
+    fmt::print("            {}\n", resid_text(*vres));
+  }
+}
+
+}  // namespace
+
+void add_identify(CLI::App& app) {
+  auto args = std::make_shared<IdentifyArgs>();
+  CLI::App* sub = app.add_subcommand("identify", "Identify a model (tf, arx, armax, oe, iv4) from a telemetry CSV");
+  sub->add_option("--data", args->data, "Estimation data: CSV with a header row")->required();
+  sub->add_option("--input", args->input, "Input column (several, comma-separated, for arx/armax/iv4)")->required();
+  sub->add_option("--output", args->output, "Output column")->required();
+  sub->add_option("--model", args->model, "tf, arx, armax, oe or iv4")->required();
+  sub->add_option("--orders", args->orders,
+                  "tf: np,nz; arx/iv4: na,nb,nk; armax: na,nb,nc,nk; oe: nb,nf,nk. LO:HI searches a range")
+      ->required();
+  sub->add_option("--ts", args->ts, "Sample time in seconds (needed when the file has no time column)");
+  sub->add_option("--validate", args->validate, "Validation data (same columns): fit and residual tests on it");
+  sub->add_option("--time", args->time_column, "Time column")->default_val("t");
+  sub->add_option("--detrend", args->detrend, "none, mean or linear (removed from both data sets)")->default_val("linear");
+  sub->add_option("--initial-condition", args->initial_condition, "estimate or zero (armax, oe, tf)")->default_val("estimate");
+  sub->add_option("--criterion", args->criterion, "Order search: aic, fpe, bic or validation")->default_val("aic");
+  sub->add_option("--max-iterations", args->max_iterations, "Prediction-error search iterations")->default_val(20);
+  sub->add_option("--tolerance", args->tolerance, "Stop when the expected improvement is below this % of the loss")
+      ->default_val(0.01);
+  sub->add_option("--max-lag", args->max_lag, "Residual correlation lags")->default_val(25);
+  sub->add_flag("--json", args->json, "Print one JSON object");
+  sub->callback([args] { run(*args); });
+}
+
+}  // namespace microrov::cli

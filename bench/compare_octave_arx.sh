@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Side by side: microrov's arx against Octave's control-package arx on the same 10^5 samples
+# (the ARMAX(3,2,2,1) record of bench/sysid_bench.cpp), with both estimates and the time ratio.
+# Needs a release build and Octave (apt-get install octave octave-control); prints a note and
+# exits 0 without Octave.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${BUILD_DIR:-build/release}
+bench=$build/bench/sysid_bench
+cli=$build/apps/microrov/microrov
+if ! command -v octave-cli >/dev/null 2>&1; then
+  echo "octave-cli not found: install octave and octave-control to compare"; exit 0
+fi
+[ -x "$bench" ] && [ -x "$cli" ] || { echo "build first: cmake --preset release && cmake --build --preset release"; exit 1; }
+
+data=$(mktemp --suffix=.csv); ours=$(mktemp); theirs=$(mktemp); trap 'rm -f "$data" "$ours" "$theirs"' EXIT
+"$bench" --write-data "$data"
+"$bench" --benchmark_filter=Arx321 --benchmark_format=csv --benchmark_min_time=1 2>/dev/null |
+  awk -F, '/^"BM_/ { gsub(/"|BM_/, "", $1); unit=$5; gsub(/"/, "", unit);
+                     s = (unit=="ns") ? 1e-9 : (unit=="us") ? 1e-6 : (unit=="ms") ? 1e-3 : 1;
+                     print $1 "," $4 * s }' >"$ours"
+octave-cli -q bench/octave/arx_compare.m "$data" 2>/dev/null >"$theirs"
+
+printf "%-26s %14s %14s %10s\n" "computation" "microrov" "octave" "ratio"
+while IFS=, read -r name t_ours; do
+  t_oct=$(awk -F, -v n="$name" '$1 == n { print $2 }' "$theirs")
+  [ -n "$t_oct" ] || continue
+  awk -v n="$name" -v a="$t_ours" -v b="$t_oct" 'function f(x) {
+        return x < 1e-3 ? sprintf("%.2f us", x * 1e6) : sprintf("%.2f ms", x * 1e3) }
+      BEGIN { printf "%-26s %14s %14s %9.1fx\n", n, f(a), f(b), b / a }'
+done <"$ours"
+
+echo
+echo "estimates, arx [3 2 1] (microrov | octave)"
+j=$("$cli" identify --data "$data" --input u --output y --model arx --orders 3,2,1 --detrend none --json)
+ours_param() { awk -v k="$1" 'BEGIN { RS = "{"; FS = "\n" } $0 ~ "\"name\": \"" k "\"" {
+                 for (i = 1; i <= NF; ++i) if ($i ~ /"value"/) { sub(/.*"value": /, "", $i); sub(/,$/, "", $i); print $i } }' <<<"$j"; }
+for k in a1 a2 a3 b1 b2; do
+  printf "%-4s %-24s %s\n" "$k" "$(ours_param "$k")" "$(awk -F, -v k="$k" '$1 == "result" && $2 == k { print $3 }' "$theirs")"
+done

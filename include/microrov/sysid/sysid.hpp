@@ -1,0 +1,21 @@
+// Umbrella header of the sysid library.
+#pragma once
+
+#include "microrov/sysid/armax.hpp"
+#include "microrov/sysid/arx.hpp"
+#include "microrov/sysid/compare.hpp"
+#include "microrov/sysid/continuous.hpp"
+#include "microrov/sysid/criteria.hpp"
+#include "microrov/sysid/estimate.hpp"
+#include "microrov/sysid/filter.hpp"
+#include "microrov/sysid/id_data.hpp"
+#include "microrov/sysid/id_tf.hpp"
+#include "microrov/sysid/iv4.hpp"
+#include "microrov/sysid/oe.hpp"
+#include "microrov/sysid/order_selection.hpp"
+#include "microrov/sysid/poly_model.hpp"
+#include "microrov/sysid/predict.hpp"
+#include "microrov/sysid/resid.hpp"
+#include "microrov/sysid/search.hpp"
+#include "microrov/sysid/signals.hpp"
+#include "microrov/sysid/tfest.hpp"
