@@ -28,6 +28,7 @@ struct IdentifyArgs {
   int max_iterations = 20;
   double tolerance = 0.01;
   int max_lag = 25;
+  int decimate = 1;
   bool json = false;
 };
 
@@ -155,7 +156,7 @@ sysid::IdData load(const std::string& path, const std::vector<std::string>& inpu
   sysid::CsvOptions co;
   co.time_column = a.time_column;
   co.ts = a.ts;
-  const sysid::IdData raw = sysid::read_csv(path, inputs, a.output, co);
+  const sysid::IdData raw = sysid::downsample(sysid::read_csv(path, inputs, a.output, co), static_cast<std::size_t>(a.decimate));
   sysid::require_excitation(raw);  // before detrending, so that a constant input is named as such
   return sysid::detrend(raw, dt, &trend);
 }
@@ -166,6 +167,7 @@ void run(const IdentifyArgs& a) {
   if (a.max_iterations < 0) throw InputError("--max-iterations: must be >= 0");
   if (!(a.tolerance >= 0.0)) throw InputError("--tolerance: must be >= 0");
   if (a.max_lag < 1) throw InputError("--max-lag: must be >= 1");
+  if (a.decimate < 1) throw InputError("--decimate: must be >= 1");
   sysid::ModelType type;
   sysid::DetrendType dt;
   sysid::EstimateOptions opt;
@@ -268,7 +270,7 @@ void run(const IdentifyArgs& a) {
   if (a.json) {
     json j;
     j["data"] = {{"file", a.data},     {"input", inputs},         {"output", a.output}, {"samples", est.size()},
-                 {"ts", est.ts},       {"detrend", sysid::to_string(dt)}};
+                 {"ts", est.ts},       {"detrend", sysid::to_string(dt)}, {"decimate", a.decimate}};
     json model{{"type", a.model}, {"orders", orders}, {"order_names", sysid::order_names(type)}, {"ts", pm.ts},
                {"A", poly_json(pm.a)}, {"B", per_input(pm.b, false)}, {"C", poly_json(pm.c)}, {"nk", pm.nk},
                {"noise_variance", number(m.poly ? m.poly->noise_variance : m.tf->noise_variance)}};
@@ -440,6 +442,9 @@ void add_identify(CLI::App& app) {
   sub->add_option("--tolerance", args->tolerance, "Stop when the expected improvement is below this % of the loss")
       ->default_val(0.01);
   sub->add_option("--max-lag", args->max_lag, "Residual correlation lags")->default_val(25);
+  sub->add_option("--decimate", args->decimate,
+                  "Keep every N-th sample (no filter; for inputs held on the coarse grid, as the open-loop experiment's)")
+      ->default_val(1);
   sub->add_flag("--json", args->json, "Print one JSON object");
   sub->callback([args] { run(*args); });
 }

@@ -52,14 +52,14 @@ void run(const SimulateArgs& a) {
 
   vehicle::Record rec({"t"});
   if (a.scenario == "open-loop") {
-    vehicle::OpenLoopOptions o;
-    if (a.axis == "heave") o.axis = vehicle::Axis::heave;
-    else if (a.axis == "yaw") o.axis = vehicle::Axis::yaw;
+    vehicle::Axis axis;
+    if (a.axis == "heave") axis = vehicle::Axis::heave;
+    else if (a.axis == "yaw") axis = vehicle::Axis::yaw;
     else throw InputError("--axis: '" + a.axis + "' is not one of heave, yaw");
+    vehicle::OpenLoopOptions o = vehicle::default_open_loop(axis, a.seed);
     o.depth_m = a.depth;
-    o.excitation.seed = a.seed;
-    o.excitation.duration_s = a.duration > 0.0 ? a.duration : 150.0;
-    o.excitation.amplitude = a.amplitude > 0.0 ? a.amplitude : (o.axis == vehicle::Axis::heave ? 40.0 : 20.0);
+    if (a.duration > 0.0) o.excitation.duration_s = a.duration;
+    if (a.amplitude > 0.0) o.excitation.amplitude = a.amplitude;
     rec = vehicle::run_open_loop(*plant, p, o);
   } else if (a.scenario == "1" || a.scenario == "2") {
     vehicle::ClosedLoopOptions o = vehicle::default_scenario(a.scenario == "1" ? 1 : 2);

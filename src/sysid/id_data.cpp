@@ -329,6 +329,21 @@ IdData segment(const IdData& data, std::size_t first, std::size_t count) {
   return d;
 }
 
+IdData downsample(const IdData& data, std::size_t factor) {
+  if (factor == 0) throw DataError(data.where() + "downsample: the factor must be >= 1");
+  const std::size_t n = (data.size() + factor - 1) / factor;
+  if (n < 2) throw DataError(data.where() + "downsample by " + std::to_string(factor) + " leaves fewer than two samples");
+  IdData d = data;
+  d.ts = data.ts * static_cast<double>(factor);
+  d.y.resize(n);
+  for (std::size_t k = 0; k < n; ++k) d.y[k] = data.y[k * factor];
+  for (std::size_t i = 0; i < d.inputs(); ++i) {
+    d.u[i].resize(n);
+    for (std::size_t k = 0; k < n; ++k) d.u[i][k] = data.u[i][k * factor];
+  }
+  return d;
+}
+
 std::pair<IdData, IdData> split(const IdData& data, double fraction) {
   if (!(fraction > 0.0 && fraction < 1.0)) throw DataError("split: fraction must be in (0, 1)");
   const auto n1 = static_cast<std::size_t>(std::llround(fraction * static_cast<double>(data.size())));

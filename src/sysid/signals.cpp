@@ -10,6 +10,15 @@ std::vector<double> multistep(const MultistepOptions& o) {
   if (!(o.ts > 0.0) || !(o.duration_s > 0.0)) throw std::invalid_argument("multistep: duration and ts must be positive");
   if (!(o.min_hold_s > 0.0) || o.max_hold_s < o.min_hold_s)
     throw std::invalid_argument("multistep: need 0 < min_hold_s <= max_hold_s");
+  if (o.step_grid_s < 0.0 || !std::isfinite(o.step_grid_s)) throw std::invalid_argument("multistep: step_grid_s must be >= 0");
+  const double per_step = o.step_grid_s > 0.0 ? o.step_grid_s / o.ts : 1.0;
+  const auto grid = static_cast<std::size_t>(std::llround(per_step));
+  if (grid < 1 || std::abs(per_step - static_cast<double>(grid)) > 1e-6 * per_step)
+    throw std::invalid_argument("multistep: step_grid_s must be a whole number of samples");
+  // Durations in samples, rounded to the grid (at least one grid step).
+  auto on_grid = [&](double seconds) {
+    return grid * std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(seconds / o.ts / static_cast<double>(grid))));
+  };
   const auto n = static_cast<std::size_t>(std::floor(o.duration_s / o.ts + 1e-9)) + 1;
   std::vector<double> u(n, o.offset);
   std::mt19937_64 rng(o.seed);
@@ -19,13 +28,13 @@ std::vector<double> multistep(const MultistepOptions& o) {
   const double unipolar[] = {0.0, 0.25, 0.5, 0.75, 1.0};
   const double* levels = o.levels_bipolar ? bipolar : unipolar;
   int last = o.levels_bipolar ? 2 : 0;  // the rest level
-  std::size_t k = static_cast<std::size_t>(std::llround(o.start_hold_s / o.ts));
+  std::size_t k = o.start_hold_s > 0.0 ? on_grid(o.start_hold_s) : 0;
   while (k < n) {
     int next;
     do next = pick(rng);
     while (next == last);
     last = next;
-    const auto len = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(hold(rng) / o.ts)));
+    const std::size_t len = on_grid(hold(rng));
     for (std::size_t i = k; i < std::min(n, k + len); ++i) u[i] = o.offset + o.amplitude * levels[next];
     k += len;
   }

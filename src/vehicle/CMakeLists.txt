@@ -13,6 +13,7 @@ add_library(microrov_vehicle
   paper_models.cpp
   record.cpp
   scenario.cpp
+  scenario_metrics.cpp
   sensors.cpp
   simulator.cpp)
 add_library(microrov::vehicle ALIAS microrov_vehicle)

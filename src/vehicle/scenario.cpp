@@ -4,7 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "microrov/control/pi.hpp"
+#include "microrov/control/mimo_controller.hpp"
 #include "microrov/vehicle/dynamics.hpp"
 
 namespace microrov::vehicle {
@@ -47,6 +47,17 @@ ClosedLoopOptions default_scenario(int scenario) {
   return o;
 }
 
+OpenLoopOptions default_open_loop(Axis axis, std::uint64_t seed) {
+  OpenLoopOptions o;
+  o.axis = axis;
+  o.depth_m = 1.0;
+  o.excitation.seed = seed;
+  o.excitation.duration_s = 150.0;
+  o.excitation.amplitude = axis == Axis::heave ? 40.0 : 20.0;
+  o.excitation.step_grid_s = 0.1;
+  return o;
+}
+
 Record run_open_loop(Plant& plant, const VehicleParams& p, const OpenLoopOptions& opt) {
   const double period = 1.0 / p.control_rate_hz;
   sysid::MultistepOptions ex = opt.excitation;
@@ -66,7 +77,8 @@ Record run_open_loop(Plant& plant, const VehicleParams& p, const OpenLoopOptions
                     {"depth_m", opt.depth_m},
                     {"trim_u_heave", hold.vertical},
                     {"excitation", {{"amplitude", ex.amplitude}, {"offset", ex.offset}, {"min_hold_s", ex.min_hold_s},
-                                    {"max_hold_s", ex.max_hold_s}, {"seed", ex.seed}, {"duration_s", ex.duration_s}}}};
+                                    {"max_hold_s", ex.max_hold_s}, {"seed", ex.seed}, {"duration_s", ex.duration_s},
+                                    {"step_grid_s", ex.step_grid_s}}}};
   return rec;
 }
 
@@ -80,20 +92,24 @@ Record run_closed_loop(Plant& plant, const VehicleParams& p, const ClosedLoopOpt
 
   // Start where the loops would have settled: integrators preloaded with the trim commands.
   const Commands hold = plant.settle(opt.depth.at(0.0), opt.yaw_sp.at(0.0));
-  control::PiConfig<double> ch;
-  ch.kp = opt.heave.kp;
-  ch.ki = opt.heave.ki;
-  ch.ts = period;
-  ch.out_min = -p.vertical.max_command_units;
-  ch.out_max = p.vertical.max_command_units;
-  control::PiConfig<double> cy = ch;
-  cy.kp = opt.yaw.kp;
-  cy.ki = opt.yaw.ki;
-  cy.out_min = -p.rear.max_command_units;
-  cy.out_max = p.rear.max_command_units;
-  control::Pi<double> heave(ch), yaw(cy);
-  heave.reset(hold.vertical);
-  yaw.reset((hold.left - hold.right) / 2.0);
+  control::MimoConfig<double> mc;
+  mc.heave.kp = opt.heave.kp;
+  mc.heave.ki = opt.heave.ki;
+  mc.heave.ts = period;
+  mc.heave.out_min = -p.vertical.max_command_units;
+  mc.heave.out_max = p.vertical.max_command_units;
+  mc.yaw = mc.heave;
+  mc.yaw.kp = opt.yaw.kp;
+  mc.yaw.ki = opt.yaw.ki;
+  mc.yaw.out_min = -p.rear.max_command_units;
+  mc.yaw.out_max = p.rear.max_command_units;
+  mc.vertical_limit = p.vertical.max_command_units;
+  mc.rear_limit = p.rear.max_command_units;
+  mc.heave_to_yaw_ff = opt.heave_to_yaw_ff;
+  control::MimoController<double> controller(mc);
+  controller.heave().reset(hold.vertical);
+  // The feed-forward already supplies its share of the trim differential command.
+  controller.yaw().reset((hold.left - hold.right) / 2.0 - opt.heave_to_yaw_ff * hold.vertical);
 
   Record rec(telemetry_columns());
   const std::size_t n = control_steps(opt.duration_s, period);
@@ -101,16 +117,16 @@ Record run_closed_loop(Plant& plant, const VehicleParams& p, const ClosedLoopOpt
     const double t = plant.time();
     const Measurement m = plant.measure();
     const double z_sp = opt.depth.at(t), psi_sp = opt.yaw_sp.at(t);
-    const double u_heave = heave.update(z_sp, m.depth_m);
-    const double u_yaw = yaw.update(psi_sp, m.yaw_rad);
-    plant.set_commands(mix(u_heave, u_yaw));
-    rec.add_row(row(t, m, z_sp, psi_sp, u_heave, u_yaw, plant.truth()));
+    const control::ThrusterCommands<double> c = controller.update(z_sp, m.depth_m, psi_sp, m.yaw_rad);
+    plant.set_commands({c.vertical, c.left, c.right});
+    rec.add_row(row(t, m, z_sp, psi_sp, c.vertical, (c.left - c.right) / 2.0, plant.truth()));
     if (k + 1 < n) plant.advance(period);
   }
   rec.metadata() = {{"experiment", "scenario"},
                     {"scenario", opt.scenario},
                     {"heave_pi", {{"kp", opt.heave.kp}, {"ki", opt.heave.ki}}},
                     {"yaw_pi", {{"kp", opt.yaw.kp}, {"ki", opt.yaw.ki}}},
+                    {"heave_to_yaw_ff", opt.heave_to_yaw_ff},
                     {"depth_schedule", {{"t", opt.depth.times_s}, {"value", opt.depth.values}}},
                     {"yaw_schedule", {{"t", opt.yaw_sp.times_s}, {"value", opt.yaw_sp.values}}},
                     {"duration_s", opt.duration_s}};

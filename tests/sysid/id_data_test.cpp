@@ -175,5 +175,24 @@ TEST(Split, EstimationAndValidationParts) {
   EXPECT_THROW(split(d, 1.0), DataError);
 }
 
+TEST(Downsample, KeepsEveryFactorthSampleFromTheFirst) {
+  std::vector<double> u(11), y(11);
+  for (std::size_t k = 0; k < 11; ++k) {
+    u[k] = static_cast<double>(k);
+    y[k] = 10.0 * static_cast<double>(k);
+  }
+  IdData d(u, y, 0.02);
+  d.t0 = 1.0;
+  const IdData s = downsample(d, 5);
+  ASSERT_EQ(s.size(), 3u);  // samples 0, 5, 10
+  EXPECT_DOUBLE_EQ(s.ts, 0.1);
+  EXPECT_DOUBLE_EQ(s.t0, 1.0);
+  EXPECT_EQ(s.u[0], (std::vector<double>{0.0, 5.0, 10.0}));
+  EXPECT_EQ(s.y, (std::vector<double>{0.0, 50.0, 100.0}));
+  EXPECT_EQ(downsample(d, 1).y, d.y);
+  EXPECT_THROW(downsample(d, 0), DataError);
+  EXPECT_THROW(downsample(d, 11), DataError);  // one sample left
+}
+
 }  // namespace
 }  // namespace microrov::sysid

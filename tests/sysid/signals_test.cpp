@@ -38,6 +38,26 @@ TEST(Multistep, LevelsHoldsAndSeed) {
   EXPECT_NE(multistep(o), u);
 }
 
+TEST(Multistep, StepsOnTheGrid) {
+  MultistepOptions o;
+  o.duration_s = 200.0;
+  o.ts = 0.02;
+  o.step_grid_s = 0.1;
+  o.start_hold_s = 2.03;  // rounded to 2.0
+  o.seed = 3;
+  const auto u = multistep(o);
+  int steps = 0;
+  for (std::size_t k = 1; k < u.size(); ++k) {
+    if (u[k] == u[k - 1]) continue;
+    ++steps;
+    EXPECT_EQ(k % 5, 0u) << "step at sample " << k;
+  }
+  EXPECT_GT(steps, 10);
+  EXPECT_NE(u[100], u[99]);  // the first step, after the 2 s rest
+  o.step_grid_s = 0.03;      // 1.5 samples
+  EXPECT_THROW(multistep(o), std::invalid_argument);
+}
+
 TEST(Prbs, HasMaximalPeriodAndBalance) {
   const int order = 7, period = (1 << order) - 1;
   const auto u = prbs(order, 1.0, 1, 3 * period, 1);

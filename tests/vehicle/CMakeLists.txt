@@ -2,6 +2,7 @@ add_executable(vehicle_tests
   calibration_test.cpp
   config_test.cpp
   dynamics_test.cpp
+  scenario_metrics_test.cpp
   scenario_test.cpp
   simulator_test.cpp)
 target_link_libraries(vehicle_tests PRIVATE microrov::vehicle GTest::gtest_main)

@@ -85,6 +85,12 @@ IdData detrend(const IdData& data, DetrendType type, Trend* removed = nullptr);
 IdData segment(const IdData& data, std::size_t first, std::size_t count);
 // The first round(fraction * N) samples for estimation, the rest for validation.
 std::pair<IdData, IdData> split(const IdData& data, double fraction);
+// Every factor-th sample from the first, without a filter: what a logger at factor * ts records.
+// Meant for records whose input is held on the coarse grid (MultistepOptions::step_grid_s), so
+// the zero-order-hold input is exact; output noise above the new Nyquist frequency folds into
+// the band, where a noise model (ARMAX's C) describes it. Throws DataError for factor 0 or fewer
+// than two resulting samples.
+IdData downsample(const IdData& data, std::size_t factor);
 
 // Throws DataError "...input 'u' is constant: not persistently exciting" for an input without
 // variation, and for a constant output (nothing to identify, fit undefined).

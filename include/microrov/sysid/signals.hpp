@@ -18,6 +18,9 @@ struct MultistepOptions {
   double max_hold_s = 15.0;
   bool levels_bipolar = true;
   double start_hold_s = 2.0;  // initial rest at the offset
+  // > 0: every step falls on a multiple of this time (a whole number of samples), so that the
+  // record can be down-sampled to it without moving a step between samples. 0: any sample.
+  double step_grid_s = 0.0;
   std::uint64_t seed = 1;
 };
 std::vector<double> multistep(const MultistepOptions& opt);

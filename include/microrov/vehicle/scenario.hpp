@@ -36,11 +36,18 @@ struct ClosedLoopOptions {
   double duration_s = 0.0;  // 0: the schedule's default
   SetpointSchedule depth;   // empty: the scenario's default
   SetpointSchedule yaw_sp;
+  // u_yaw += heave_to_yaw_ff * u_heave (control::MimoController): 0 is the paper's controller.
+  double heave_to_yaw_ff = 0.0;
 };
 
 // Default schedules: Scenario I steps the depth 0.5 -> 1.0 -> 1.5 -> 1.0 -> 0.5 m every 25 s
 // with yaw held at 0; Scenario II steps the yaw 0 -> 0.5 -> 1.0 -> 0.5 -> 0 rad every 20 s at 1 m.
 ClosedLoopOptions default_scenario(int scenario);
+
+// The identification experiment of Fig 5: 150 s of multistep thrust around trim at 1 m, 40 units
+// on heave or 20 on yaw, steps on a 0.1 s grid so that the 50 Hz record can be down-sampled to
+// the 10 Hz identification rate (docs/identification.md) without moving a step.
+OpenLoopOptions default_open_loop(Axis axis, std::uint64_t seed);
 
 // Each experiment first settles the plant at its starting depth (and yaw).
 Record run_open_loop(Plant& plant, const VehicleParams& p, const OpenLoopOptions& opt);
