@@ -37,6 +37,7 @@ add_subdirectory(src/control)
 add_subdirectory(src/sysid)
 add_subdirectory(src/vehicle)
 add_subdirectory(src/tune)
+add_subdirectory(src/report)
 add_subdirectory(apps/microrov)
 
 if(MICROROV_BUILD_TESTS)

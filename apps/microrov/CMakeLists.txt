@@ -6,6 +6,10 @@ add_executable(microrov
   tune.cpp
   design.cpp
   model_option.cpp
-  cli_support.cpp)
-target_link_libraries(microrov PRIVATE microrov::lti microrov::sysid microrov::vehicle microrov::tune CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+  cli_support.cpp
+  reproduce.cpp
+  reproduce_pipeline.cpp
+  reproduce_results.cpp
+  reproduce_report.cpp)
+target_link_libraries(microrov PRIVATE microrov::lti microrov::sysid microrov::vehicle microrov::tune microrov::report CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 microrov_warnings(microrov)

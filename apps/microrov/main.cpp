@@ -9,6 +9,7 @@
 #include "cli_support.hpp"
 #include "design.hpp"
 #include "identify.hpp"
+#include "reproduce.hpp"
 #include "simulate.hpp"
 #include "tune.hpp"
 
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   microrov::cli::add_identify(app);
   microrov::cli::add_tune(app);
   microrov::cli::add_design(app);
+  microrov::cli::add_reproduce(app);
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))

@@ -1,0 +1,190 @@
+// results.json of `microrov reproduce`: every number of the run, in the CLI's JSON conventions.
+#include <Eigen/Core>
+#include <pagmo/config.hpp>
+
+#include "cli_support.hpp"
+#include "microrov/control/specs.hpp"
+#include "reproduce_pipeline.hpp"
+
+namespace microrov::cli {
+
+namespace {
+
+using nlohmann::json;
+
+json tf_json(const lti::TransferFunction& g) {
+  return {{"num", g.num()}, {"den", g.den()}, {"poles", complex_list(lti::poles(g))}, {"zeros", complex_list(lti::zeros(g))},
+          {"dcgain", number(lti::dcgain(g))}};
+}
+
+json resid_json(const sysid::ResidResult& r) {
+  return {{"acf_pass", r.acf_pass},           {"ccf_pass", r.ccf_pass},     {"acf_bound", r.acf_bound},
+          {"ccf_bound", r.ccf_bound.front()}, {"acf_violations", r.acf_violations},
+          {"ccf_violations", r.ccf_violations.front()}, {"samples", r.samples}, {"max_abs_acf", r.max_abs_acf}};
+}
+
+json identified_json(const IdentifiedModel& m) {
+  return {{"title", m.title},
+          {"structure", m.structure},
+          {"orders", m.model.orders},
+          {"input", m.input},
+          {"output", m.output},
+          {"parameters", m.model.parameter_count()},
+          {"fit_pct", m.fit_train},
+          {"validation", {{"fit_pct", m.fit_valid}}},
+          {"resid", resid_json(m.resid)},
+          // model.continuous is what `--model F.json` reads
+          {"model", {{"type", sysid::to_string(m.model.type)},
+                     {"continuous", m.has_continuous ? tf_json(m.continuous) : json(nullptr)}}},
+          {"notes", m.notes}};
+}
+
+json verdict_json(const control::AxisVerdict& v) {
+  return {{"stable", v.stable},     {"peak_time", v.peak_time},     {"overshoot", v.overshoot},
+          {"settling_time", v.settling_time}, {"infinite_gain_margin", v.infinite_gain_margin},
+          {"phase_margin", v.phase_margin}, {"all", v.all()}};
+}
+
+json loop_json(const LoopRow& l, const control::AxisSpecs& specs) {
+  const lti::LoopAnalysis& a = l.analysis;
+  const bool ok = a.step.status == lti::StepInfo::Status::ok;
+  const control::AxisVerdict v = control::check(
+      {a.closed_loop_stable, ok ? a.step.peak_time : 1e300, ok ? a.step.overshoot : 1e300, ok ? a.step.settling_time : 1e300,
+       a.margins.gain_margin_db, a.margins.phase_margin_deg},
+      specs);
+  return {{"controller", l.controller},
+          {"kp", l.kp},
+          {"ki", l.ki},
+          {"closed_loop_stable", a.closed_loop_stable},
+          {"closed_loop_poles", complex_list(a.closed_loop_poles)},
+          {"step", ok ? json{{"peak_time", a.step.peak_time},
+                             {"settling_time", a.step.settling_time},
+                             {"overshoot_pct", a.step.overshoot},
+                             {"rise_time", a.step.rise_time}}
+                      : json(nullptr)},
+          {"gain_margin_db", number(a.margins.gain_margin_db)},
+          {"wcg", number(a.margins.wcg)},
+          {"phase_margin_deg", number(a.margins.phase_margin_deg)},
+          {"wcp", number(a.margins.wcp)},
+          {"verdict", verdict_json(v)}};
+}
+
+json campaign_json(const tune::CampaignResult& c) {
+  json runs = json::array();
+  for (const tune::RunResult& r : c.runs)
+    runs.push_back({{"seed", r.seed}, {"kp", r.kp}, {"ki", r.ki}, {"cost", r.cost}, {"evaluations", r.evaluations}});
+  return {{"algorithm", c.settings.algorithm},
+          {"agents", c.settings.agents},
+          {"iterations", c.settings.iterations},
+          {"runs", runs},
+          {"bounds", {c.settings.lo, c.settings.hi}},
+          {"seed", c.settings.seed},
+          {"best", {{"kp", c.best.kp}, {"ki", c.best.ki}, {"cost", c.best.cost}, {"seed", c.best.seed}, {"on_bound", c.best_on_bound}}},
+          {"stats", {{"mean", c.mean}, {"std", number(c.std)}, {"worst", c.worst}}}};
+}
+
+json specs_json(const control::AxisSpecs& s) {
+  return {{"max_peak_time_s", s.max_peak_time_s},
+          {"max_overshoot_pct", s.max_overshoot_pct},
+          {"max_settling_time_s", s.max_settling_time_s},
+          {"gain_margin", "inf"},
+          {"min_phase_margin_deg_one_axis", control::min_phase_margin_deg}};
+}
+
+json axis_json(const AxisDesign& d) {
+  const control::AxisSpecs& specs = d.axis == "heave" ? control::heave_specs : control::yaw_specs;
+  json loops = json::array();
+  for (const LoopRow& l : d.loops) loops.push_back(loop_json(l, specs));
+  json camps = json::array();
+  for (const tune::CampaignResult& c : d.campaigns) camps.push_back(campaign_json(c));
+  const tune::GridPoint& g = d.mprl.choice;
+  return {{"plant", tf_json(d.plant)},
+          {"specs", specs_json(specs)},
+          {"mprl",
+           {{"grid", {{"kp", {d.mprl.kp_values.front(), d.mprl.kp_values.back(), d.mprl.kp_values.size()}},
+                      {"ki", {d.mprl.ki_values.front(), d.mprl.ki_values.back(), d.mprl.ki_values.size()}}}},
+            {"feasible", d.mprl.feasible},
+            {"choice", {{"kp", g.kp}, {"ki", g.ki}, {"slack", g.slack}}}}},
+          {"campaigns", camps},
+          {"loops", loops}};
+}
+
+json metrics_json(const vehicle::ScenarioMetrics& m) {
+  return {{"duration_s", m.duration_s},
+          {"depth_error_m", {{"rms", m.depth_m.rms}, {"peak", m.depth_m.peak}}},
+          {"yaw_error_rad", {{"rms", m.yaw_rad.rms}, {"peak", m.yaw_rad.peak}}},
+          {"u_heave", {{"rms", m.u_heave.rms}, {"peak", m.u_heave.peak}}},
+          {"u_yaw", {{"rms", m.u_yaw.rms}, {"peak", m.u_yaw.peak}}},
+          {"saturated_s", m.saturated_s},
+          {"saturated_vertical_s", m.saturated_vertical_s},
+          {"saturated_rear_s", m.saturated_rear_s}};
+}
+
+}  // namespace
+
+nlohmann::json results_json(const Results& r) {
+  const ReproduceSettings& s = r.settings;
+  json j;
+  j["microrov"] = {{"version", "0.1.0"},
+                   {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                                 std::to_string(EIGEN_MINOR_VERSION)},
+                   {"pagmo", std::to_string(PAGMO_VERSION_MAJOR) + "." + std::to_string(PAGMO_VERSION_MINOR) + "." +
+                                 std::to_string(PAGMO_VERSION_PATCH)}};
+  j["settings"] = {{"models", s.models},       {"seed", s.seed},
+                   {"runs", s.runs},           {"agents", s.agents},
+                   {"iterations", s.iterations}, {"budget_per_run", 2ull * s.agents * s.iterations},
+                   {"peers", s.peers},         {"cost", "itae"},
+                   {"horizon_s", s.horizon_s}, {"tuning_dt_s", 0.01},
+                   {"identification_ts_s", 0.02 * static_cast<double>(s.decimate)},
+                   {"decimate", s.decimate},   {"mprl_steps", s.mprl_steps},
+                   {"settling_band_pct", 2.0}, {"resid_confidence_pct", 99.0}};
+  json ex = json::object();
+  for (const auto& [name, rec] : r.experiments)
+    ex[name] = {{"file", "data/" + name + ".csv"}, {"rows", rec.rows()}, {"metadata", rec.metadata()}};
+  j["virtual_pool"] = ex;
+  json ids = json::object();
+  for (const IdentifiedModel& m : r.identified) ids[m.key] = identified_json(m);
+  j["identification"] = ids;
+  json modes = json::object();
+  for (const ModeResults& m : r.modes) {
+    modes[m.mode] = {{"heave", axis_json(m.heave)}, {"yaw", axis_json(m.yaw)}};
+    // The joint phase-margin rule of Section 5, for each controller pair.
+    json rule = json::object();
+    for (std::size_t i = 0; i < m.heave.loops.size() && i < m.yaw.loops.size(); ++i)
+      rule[m.heave.loops[i].controller] = m.heave.loops[i].analysis.margins.phase_margin_deg >= control::min_phase_margin_deg ||
+                                          m.yaw.loops[i].analysis.margins.phase_margin_deg >= control::min_phase_margin_deg;
+    modes[m.mode]["phase_margin_rule"] = rule;
+  }
+  j["design"] = modes;
+  json sc = json::array();
+  for (const ScenarioRun& run : r.scenarios) {
+    const json& md = run.record.metadata();
+    sc.push_back({{"label", run.label},
+                  {"scenario", run.scenario},
+                  {"heave_pi", md["heave_pi"]},
+                  {"yaw_pi", md["yaw_pi"]},
+                  {"heave_to_yaw_ff", run.heave_to_yaw_ff},
+                  {"file", scenario_file(run)},
+                  {"metrics", metrics_json(run.metrics)}});
+  }
+  j["verification"] = {{"gains_from", r.primary}, {"sensor_seed", s.seed}, {"runs", sc}};
+  // The feed-forward against the same controller without it.
+  const ScenarioRun* base = nullptr;
+  const ScenarioRun* ff = nullptr;
+  for (const ScenarioRun& run : r.scenarios) {
+    if (run.scenario == 1 && run.label == "MPA") base = &run;
+    if (run.scenario == 1 && run.heave_to_yaw_ff != 0.0) ff = &run;
+  }
+  if (base && ff) {
+    const double pk0 = base->metrics.yaw_rad.peak, pk1 = ff->metrics.yaw_rad.peak;
+    const double rms0 = base->metrics.yaw_rad.rms, rms1 = ff->metrics.yaw_rad.rms;
+    j["feed_forward"] = {{"gain", r.feed_forward},
+                         {"source", r.feed_forward_source},
+                         {"yaw_peak_rad", {{"without", pk0}, {"with", pk1}, {"reduction_pct", 100.0 * (1.0 - pk1 / pk0)}}},
+                         {"yaw_rms_rad", {{"without", rms0}, {"with", rms1}, {"reduction_pct", 100.0 * (1.0 - rms1 / rms0)}}}};
+  }
+  j["timings_s"] = r.timings_s;
+  return j;
+}
+
+}  // namespace microrov::cli
