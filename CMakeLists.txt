@@ -34,6 +34,7 @@ endif()
 
 add_subdirectory(src/lti)
 add_subdirectory(src/control)
+add_subdirectory(src/link)
 add_subdirectory(src/sysid)
 add_subdirectory(src/vehicle)
 add_subdirectory(src/tune)

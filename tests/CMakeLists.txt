@@ -1,6 +1,7 @@
 include(GoogleTest)
 add_subdirectory(lti)
 add_subdirectory(control)
+add_subdirectory(link)
 add_subdirectory(sysid)
 add_subdirectory(vehicle)
 add_subdirectory(tune)
