@@ -1,14 +1,9 @@
 #!/usr/bin/env bash
-# The main job on the built-in MicroROV: analyses the paper's heave and yaw PI loops
-# (root-locus and MPA gains) with microrov analyze.
+# The main job on the built-in MicroROV: the paper's workflow end to end (virtual pool,
+# identification, MPRL and MPA design, Tables 4-5, Scenarios I and II, feed-forward), written
+# to out/ as results.json, report.md, report.html and figures. Extra arguments go to reproduce.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh >/dev/null
 bin="build/${MICROROV_PRESET:-release}/apps/microrov/microrov"
-for loop in "paper:heave 550,120 root-locus (MPRL)" "paper:heave 400,104 MPA" \
-            "paper:yaw 230,90 root-locus (MPRL)" "paper:yaw 270,68 MPA"; do
-  read -r model gains label <<<"$loop"
-  echo "== $model, PI gains from $label"
-  "$bin" analyze --model "$model" --pi "$gains"
-  echo
-done
+"$bin" reproduce --out out "$@"

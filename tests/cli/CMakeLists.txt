@@ -1,4 +1,4 @@
-add_executable(cli_tests analyze_cli_test.cpp simulate_cli_test.cpp tune_cli_test.cpp identify_cli_test.cpp)
+add_executable(cli_tests analyze_cli_test.cpp simulate_cli_test.cpp tune_cli_test.cpp identify_cli_test.cpp reproduce_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE MICROROV_BIN="$<TARGET_FILE:microrov>")
 add_dependencies(cli_tests microrov)

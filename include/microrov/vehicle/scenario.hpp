@@ -46,7 +46,7 @@ ClosedLoopOptions default_scenario(int scenario);
 
 // The identification experiment of Fig 5: 150 s of multistep thrust around trim at 1 m, 40 units
 // on heave or 20 on yaw, steps on a 0.1 s grid so that the 50 Hz record can be down-sampled to
-// the 10 Hz identification rate (docs/identification.md) without moving a step.
+// the identification rate (docs/identification.md) without moving a step.
 OpenLoopOptions default_open_loop(Axis axis, std::uint64_t seed);
 
 // Each experiment first settles the plant at its starting depth (and yaw).

@@ -1,0 +1,164 @@
+// End to end: `microrov reproduce` on a reduced optimiser budget, checked as a reader would check
+// the report: the models pass the residual tests the paper reports, every verdict is computed,
+// every file is there, the HTML shows every figure, and one seed gives one results.json.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+
+#include "run_cli.hpp"
+
+namespace {
+
+using microrov::testing::run_cli;
+using microrov::testing::slurp;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+const char* kReduced = " --runs 2 --agents 10 --iterations 5 --mprl-steps 16 --quiet";
+
+struct Run {
+  std::string dir;
+  json results;
+  json summary;
+};
+
+const Run& reduced_run() {
+  static const Run run = [] {
+    Run r;
+    r.dir = ::testing::TempDir() + "microrov_reproduce_" + std::to_string(::getpid());
+    fs::remove_all(r.dir);
+    const auto res = run_cli("reproduce --out " + r.dir + kReduced + " --json");
+    EXPECT_EQ(res.exit_code, 0) << res.err;
+    EXPECT_TRUE(res.err.empty()) << "--quiet leaves stderr empty: " << res.err;
+    r.summary = json::parse(res.out);
+    r.results = json::parse(slurp(r.dir + "/results.json"));
+    return r;
+  }();
+  return run;
+}
+
+TEST(ReproduceCli, IdentifiedModelsPassTheResidualTestsThePaperReports) {
+  const json& id = reduced_run().results["identification"];
+  // Fig 8: the TF model's residuals are uncorrelated with the input but not white.
+  EXPECT_TRUE(id["coupling_tf"]["resid"]["ccf_pass"].get<bool>());
+  EXPECT_FALSE(id["coupling_tf"]["resid"]["acf_pass"].get<bool>());
+  // Fig 11: the ARMAX model passes both.
+  EXPECT_TRUE(id["coupling_armax"]["resid"]["acf_pass"].get<bool>());
+  EXPECT_TRUE(id["coupling_armax"]["resid"]["ccf_pass"].get<bool>());
+  for (const char* key : {"coupling_tf", "coupling_armax", "heave", "yaw"}) {
+    EXPECT_GT(id[key]["fit_pct"].get<double>(), 80.0) << key;
+    EXPECT_GT(id[key]["validation"]["fit_pct"].get<double>(), 80.0) << key;
+    EXPECT_TRUE(id[key]["model"]["continuous"]["den"].is_array()) << key;
+  }
+  // The saved models are what `--model F.json` reads.
+  const auto a = run_cli("analyze --model " + reduced_run().dir + "/models/heave.json --pi 400,120 --json");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_TRUE(json::parse(a.out)["closed_loop"]["stable"].get<bool>());
+}
+
+TEST(ReproduceCli, EverySpecVerdictIsComputed) {
+  const json& design = reduced_run().results["design"];
+  ASSERT_TRUE(design.contains("identified"));
+  ASSERT_TRUE(design.contains("paper"));
+  int verdicts = 0;
+  for (const auto& [mode, m] : design.items()) {
+    for (const char* axis : {"heave", "yaw"}) {
+      const json& loops = m[axis]["loops"];
+      ASSERT_GE(loops.size(), 2u) << mode << " " << axis;
+      for (const json& l : loops) {
+        for (const char* v : {"stable", "peak_time", "overshoot", "settling_time", "infinite_gain_margin", "phase_margin", "all"}) {
+          ASSERT_TRUE(l["verdict"][v].is_boolean()) << mode << " " << axis << " " << l["controller"] << " " << v;
+          ++verdicts;
+        }
+        EXPECT_TRUE(l["step"].is_object()) << mode << " " << axis << " " << l["controller"];
+      }
+    }
+    EXPECT_EQ(m["phase_margin_rule"].size(), m["heave"]["loops"].size());
+  }
+  EXPECT_EQ(verdicts, 7 * 2 * (2 + 4));  // identified: MPRL, MPA; paper: those and the paper's two
+  // The paper's own gains on its own models: Table 5's phase margins (columns as computed).
+  const json& pl = design["paper"]["heave"]["loops"];
+  for (const json& l : pl)
+    if (l["controller"] == "paper MPA") EXPECT_NEAR(l["phase_margin_deg"].get<double>(), 68.49, 0.01);
+}
+
+TEST(ReproduceCli, VerificationAndFeedForwardAreReported) {
+  const json& r = reduced_run().results;
+  const json& runs = r["verification"]["runs"];
+  ASSERT_EQ(runs.size(), 5u);  // I and II with MPRL and MPA, and I with the feed-forward
+  for (const json& run : runs) {
+    EXPECT_LT(run["metrics"]["yaw_error_rad"]["peak"].get<double>(), run["scenario"] == 1 ? 0.5 : 0.6) << run["label"];
+    EXPECT_GE(run["metrics"]["saturated_s"].get<double>(), 0.0);
+    EXPECT_TRUE(fs::file_size(reduced_run().dir + "/" + run["file"].get<std::string>()) > 1000) << run["file"];
+  }
+  const json& ff = r["feed_forward"];
+  EXPECT_LT(ff["gain"].get<double>(), 0.0);
+  EXPECT_GT(ff["yaw_peak_rad"]["reduction_pct"].get<double>(), 20.0);
+  EXPECT_GT(ff["yaw_rms_rad"]["reduction_pct"].get<double>(), 20.0);
+  EXPECT_EQ(reduced_run().summary["feed_forward"], ff);
+}
+
+TEST(ReproduceCli, FilesArePresentAndTheHtmlShowsEveryFigure) {
+  const std::string& dir = reduced_run().dir;
+  for (const char* f : {"results.json", "report.md", "report.html", "data/heave_train.csv", "data/heave_train.csv.json",
+                        "data/yaw_valid.csv", "models/coupling_armax.json"})
+    EXPECT_GT(fs::file_size(dir + "/" + f), 100u) << f;
+  std::set<std::string> figures;
+  for (const auto& e : fs::directory_iterator(dir + "/figures"))
+    if (e.path().extension() == ".gp") figures.insert(e.path().stem().string());
+  for (const char* f : {"fig07_tf_fit", "fig08_tf_resid", "fig10_armax_fit", "fig11_armax_resid", "fig13_armax_validation",
+                        "fig15_mprl_heave", "fig16_mprl_yaw", "fig18_bode_heave", "fig19_bode_yaw", "fig_convergence",
+                        "fig_steps_identified", "fig_steps_paper", "fig20_scenario1", "fig21_scenario2"})
+    EXPECT_TRUE(figures.count(f)) << f;
+  const std::string md = slurp(dir + "/report.md");
+  for (const std::string& f : figures) {
+    for (const char* ext : {".svg", ".png", ".dat"}) EXPECT_GT(fs::file_size(dir + "/figures/" + f + ext), 200u) << f << ext;
+    EXPECT_NE(md.find("figures/" + f + ".svg"), std::string::npos) << f;
+  }
+  for (const char* heading : {"Table 4, heave", "Table 5, yaw", "Scenario", "feed-forward"})
+    EXPECT_NE(md.find(heading), std::string::npos) << heading;
+
+  // Rendered by a browser: every embedded figure decodes (the report counts them on load).
+  const std::string dom = dir + "/dom.html";
+  const std::string cmd = "chromium --headless --no-sandbox --disable-gpu --virtual-time-budget=10000 --dump-dom file://" +
+                          fs::absolute(dir + "/report.html").string() + " >" + dom + " 2>/dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "headless chromium failed (scripts/setup.sh installs it): " << cmd;
+  std::smatch m;
+  const std::string page = slurp(dom);
+  ASSERT_TRUE(std::regex_search(page, m, std::regex("data-figures-loaded=\"(\\d+)/(\\d+)\""))) << "no figure count in the DOM";
+  EXPECT_EQ(m[1].str(), m[2].str()) << "figures missing in the rendered report";
+  EXPECT_EQ(std::stoul(m[2].str()), figures.size());
+}
+
+TEST(ReproduceCli, OneSeedGivesOneResultsJsonApartFromTimings) {
+  const std::string dir = reduced_run().dir + "_again";
+  fs::remove_all(dir);
+  const auto res = run_cli("reproduce --out " + dir + kReduced + " --no-figures");
+  ASSERT_EQ(res.exit_code, 0) << res.err;
+  json a = reduced_run().results, b = json::parse(slurp(dir + "/results.json"));
+  a.erase("timings_s");
+  b.erase("timings_s");
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a["settings"]["seed"], 1);
+  fs::remove_all(dir);
+}
+
+TEST(ReproduceCli, PaperModeAndBadInput) {
+  const std::string dir = reduced_run().dir + "_paper";
+  const auto res = run_cli("reproduce --models paper --out " + dir + kReduced + " --no-figures --no-peers --json");
+  ASSERT_EQ(res.exit_code, 0) << res.err;
+  const json j = json::parse(slurp(dir + "/results.json"));
+  EXPECT_FALSE(j["design"].contains("identified"));
+  EXPECT_TRUE(j["identification"].empty());
+  EXPECT_EQ(j["design"]["paper"]["heave"]["campaigns"].size(), 1u);
+  fs::remove_all(dir);
+  const auto bad = run_cli("reproduce --models pool --out " + dir);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--models"), std::string::npos) << bad.err;
+  EXPECT_EQ(run_cli("reproduce --runs 0 --out " + dir).exit_code, 2);
+}
+
+}  // namespace
