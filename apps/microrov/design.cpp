@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -69,6 +70,7 @@ void run(const DesignArgs& a) {
                                 {"max_settling_time_s", o.specs.max_settling_time_s}, {"min_phase_margin_deg", control::min_phase_margin_deg}}},
                      {"gains", {{"kp", c.kp}, {"ki", c.ki}}},
                      {"feasible", r.feasible},
+                     {"max_slack", number(r.max_slack)},
                      {"performance", {{"peak_time", number(c.peak_time)}, {"settling_time", number(c.settling_time)},
                                       {"overshoot_pct", number(c.overshoot)}, {"phase_margin_deg", number(c.phase_margin_deg)},
                                       {"gain_margin_db", number(c.gain_margin_db)}, {"slack", number(c.slack)}}},
@@ -83,7 +85,8 @@ void run(const DesignArgs& a) {
   fmt::print("MPRL design, {} loop ({}), grid {} x {} over kp [{:g}, {:g}], ki [{:g}, {:g}]\n", a.axis,
              describe(a.model, a.axis), a.grid, a.grid, o.kp_lo, o.kp_hi, o.ki_lo, o.ki_hi);
   fmt::print("gains        kp = {:.2f}, ki = {:.2f}  ({})\n", c.kp, c.ki,
-             r.feasible ? "meets Tp, Ts and %OS with the most margin" : "no grid point meets all time specs: least violation");
+             r.feasible ? fmt::format("the lowest gains that meet Tp, Ts and %OS with a {:.0f} % margin", 100.0 * std::min(o.min_slack, 0.5 * r.max_slack))
+                        : std::string("no grid point meets all time specs: least violation"));
   fmt::print("peak time    {:.3f} s  (<= {:g} s: {})\n", c.peak_time, o.specs.max_peak_time_s, yes(v.peak_time));
   fmt::print("settling     {:.3f} s  (<= {:g} s, 2 % band: {})\n", c.settling_time, o.specs.max_settling_time_s, yes(v.settling_time));
   fmt::print("overshoot    {:.2f} %  (<= {:g} %: {})\n", c.overshoot, o.specs.max_overshoot_pct, yes(v.overshoot));

@@ -135,6 +135,7 @@ AxisDesign design(const std::string& axis, const lti::TransferFunction& plant, b
   tune::MprlOptions mo;
   mo.specs = axis == "heave" ? control::heave_specs : control::yaw_specs;
   mo.kp_steps = mo.ki_steps = s.mprl_steps;
+  mo.kp_hi = axis == "heave" ? 1000.0 : 600.0;  // as `microrov design`
   d.mprl = tune::mprl(plant, mo);
   d.campaigns.push_back(campaign(plant, axis, "mpa", s));
   if (with_peers)

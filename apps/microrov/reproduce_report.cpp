@@ -93,6 +93,14 @@ Figure resid_figure(const std::string& name, const IdentifiedModel& m, const std
   c.ylabel = "CCF";
   c.series.push_back(line("CCF", lags, m.resid.ccf.front(), "impulses"));
   c.hlines = {m.resid.ccf_bound.front(), -m.resid.ccf_bound.front()};
+  // Symmetric ranges that show the band as well as the largest correlation.
+  auto span = [](const std::vector<double>& v, double bound) {
+    double top = bound;
+    for (double x : v) top = std::max(top, std::abs(x));
+    return std::pair{-1.15 * top, 1.15 * top};
+  };
+  a.y_range = span(m.resid.acf, m.resid.acf_bound);
+  c.y_range = span(m.resid.ccf.front(), m.resid.ccf_bound.front());
   f.panels = {a, c};
   return f;
 }
@@ -241,20 +249,22 @@ Figure scenario_figure(const std::string& name, const Results& r, int scenario, 
   uy.title = "(d) yaw control effort";
   uy.ylabel = "u_yaw (units)";
   for (Panel* p : {&depth, &uh, &yaw, &uy}) p->xlabel = "t (s)";
-  bool first = true;
+  const vehicle::Record* first = nullptr;
   for (const ScenarioRun& run : r.scenarios) {
     if (run.scenario != scenario) continue;
     const vehicle::Record& rec = run.record;
+    if (!first) first = &rec;
     const std::vector<double> t = thin(rec.column("t"), 5);
-    if (first) {
-      depth.series.push_back(line("setpoint", t, thin(rec.column("depth_sp_m"), 5), "dashed"));
-      yaw.series.push_back(line("setpoint", t, thin(rec.column("yaw_sp_rad"), 5), "dashed"));
-      first = false;
-    }
     depth.series.push_back(line(run.label, t, thin(rec.column("depth_true_m"), 5)));
     uh.series.push_back(line(run.label, t, thin(rec.column("u_heave"), 5)));
     yaw.series.push_back(line(run.label, t, thin(rec.column("yaw_true_rad"), 5)));
     uy.series.push_back(line(run.label, t, thin(rec.column("u_yaw"), 5)));
+  }
+  // Setpoints last, so that each controller has the same colour in every panel.
+  if (first) {
+    const std::vector<double> t = thin(first->column("t"), 5);
+    depth.series.push_back(line("setpoint", t, thin(first->column("depth_sp_m"), 5), "dashed"));
+    yaw.series.push_back(line("setpoint", t, thin(first->column("yaw_sp_rad"), 5), "dashed"));
   }
   if (scenario == 1) f.panels = {depth, uh, yaw, uy};
   else f.panels = {yaw, uy, depth, uh};

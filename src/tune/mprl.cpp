@@ -114,8 +114,21 @@ MprlResult mprl(const lti::TransferFunction& plant, const MprlOptions& o) {
   r.contours = {{"peak_time", o.specs.max_peak_time_s, contour_lines(r.kp_values, r.ki_values, tp, o.specs.max_peak_time_s)},
                 {"settling_time", o.specs.max_settling_time_s, contour_lines(r.kp_values, r.ki_values, ts, o.specs.max_settling_time_s)},
                 {"overshoot", o.specs.max_overshoot_pct, contour_lines(r.kp_values, r.ki_values, os, o.specs.max_overshoot_pct)}};
-  r.choice = *std::max_element(r.grid.begin(), r.grid.end(), [](const GridPoint& a, const GridPoint& b) { return a.slack < b.slack; });
-  r.feasible = r.choice.slack > 0.0;
+  const GridPoint& best = *std::max_element(r.grid.begin(), r.grid.end(), [](const GridPoint& a, const GridPoint& b) { return a.slack < b.slack; });
+  r.max_slack = best.slack;
+  r.feasible = best.slack > 0.0;
+  r.choice = best;
+  if (r.feasible) {
+    const double required = std::min(o.min_slack, 0.5 * best.slack);
+    double lowest = std::numeric_limits<double>::infinity();
+    for (const GridPoint& g : r.grid) {
+      const double gain = g.kp / o.kp_hi + g.ki / o.ki_hi;
+      if (g.slack >= required && gain < lowest) {
+        lowest = gain;
+        r.choice = g;
+      }
+    }
+  }
   return r;
 }
 

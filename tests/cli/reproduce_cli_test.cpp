@@ -82,7 +82,9 @@ TEST(ReproduceCli, EverySpecVerdictIsComputed) {
   // The paper's own gains on its own models: Table 5's phase margins (columns as computed).
   const json& pl = design["paper"]["heave"]["loops"];
   for (const json& l : pl)
-    if (l["controller"] == "paper MPA") EXPECT_NEAR(l["phase_margin_deg"].get<double>(), 68.49, 0.01);
+    if (l["controller"] == "paper MPA") {
+      EXPECT_NEAR(l["phase_margin_deg"].get<double>(), 68.49, 0.01);
+    }
 }
 
 TEST(ReproduceCli, VerificationAndFeedForwardAreReported) {

@@ -87,5 +87,22 @@ TEST(Mprl, ChoosesGainsThatMeetTheYawSpecs) {
   EXPECT_EQ(r.contours.size(), 3u);
 }
 
+// On eq 30 more gain always gives more slack; the choice is the lowest-gain point that meets
+// every spec with the required 10 % margin, not the grid's corner.
+TEST(Mprl, ChoosesTheLowestGainsThatMeetTheSpecsWithMargin) {
+  MprlOptions o;
+  o.kp_steps = o.ki_steps = 30;
+  const MprlResult r = mprl(vehicle::paper_heave(), o);
+  ASSERT_TRUE(r.feasible);
+  EXPECT_GE(r.choice.slack, 0.10);
+  EXPECT_LT(r.choice.kp, o.kp_hi);
+  EXPECT_GT(r.max_slack, r.choice.slack);
+  const double chosen = r.choice.kp / o.kp_hi + r.choice.ki / o.ki_hi;
+  for (const GridPoint& g : r.grid)
+    if (g.kp / o.kp_hi + g.ki / o.ki_hi < chosen - 1e-12) {
+      EXPECT_LT(g.slack, 0.10) << g.kp << ", " << g.ki;
+    }
+}
+
 }  // namespace
 }  // namespace microrov::tune

@@ -30,7 +30,8 @@ struct MprlResult {
   std::vector<double> kp_values, ki_values;
   std::vector<GridPoint> grid;  // kp-major: grid[i * ki_values.size() + j]
   std::vector<Contour> contours;
-  GridPoint choice;             // most slack (meets all when slack > 0)
+  GridPoint choice;             // see mprl()
+  double max_slack;             // the most slack on the grid
   bool feasible;                // some grid point meets Tp, Ts and %OS
 };
 
@@ -38,8 +39,15 @@ struct MprlOptions {
   double kp_lo = 20.0, kp_hi = 1000.0, ki_lo = 1.0, ki_hi = 300.0;
   unsigned kp_steps = 60, ki_steps = 60;
   control::AxisSpecs specs = control::heave_specs;
+  // The choice must meet every spec with at least this relative margin (or half the grid's
+  // best margin, when that is smaller).
+  double min_slack = 0.10;
 };
 
+// The choice: among the grid points that meet every spec with the required margin, the one with
+// the lowest gains (least kp/kp_hi + ki/ki_hi: the least control effort and noise gain for the
+// specs; more slack always wants more gain, which the thrusters do not have). With no feasible
+// point, the point with the most slack.
 MprlResult mprl(const lti::TransferFunction& plant, const MprlOptions& opt);
 
 // Marching squares on a kp-major grid of values: the polylines where value == level.
