@@ -49,6 +49,14 @@ Series line(std::string label, std::vector<double> x, std::vector<double> y, std
   return s;
 }
 
+Figure start(const std::string& name, const std::string& title, const std::string& caption) {
+  Figure f;
+  f.name = name;
+  f.title = title;
+  f.caption = caption;
+  return f;
+}
+
 // Every k-th sample, so that long records make light figures.
 std::vector<double> thin(const std::vector<double>& v, std::size_t k) {
   std::vector<double> out;
@@ -57,10 +65,7 @@ std::vector<double> thin(const std::vector<double>& v, std::size_t k) {
 }
 
 Figure fit_figure(const std::string& name, const IdentifiedModel& m, bool validation, const std::string& caption) {
-  Figure f;
-  f.name = name;
-  f.title = m.title + (validation ? ": cross-validation" : ": self-validation");
-  f.caption = caption;
+  Figure f = start(name, m.title + (validation ? ": cross-validation" : ": self-validation"), caption);
   Panel p;
   p.xlabel = "t (s)";
   p.ylabel = m.output + " (detrended)";
@@ -75,10 +80,7 @@ Figure fit_figure(const std::string& name, const IdentifiedModel& m, bool valida
 }
 
 Figure resid_figure(const std::string& name, const IdentifiedModel& m, const std::string& caption) {
-  Figure f;
-  f.name = name;
-  f.title = m.title + ": residual test (99 % band)";
-  f.caption = caption;
+  Figure f = start(name, m.title + ": residual test (99 % band)", caption);
   std::vector<double> lags, pos;
   for (int k : m.resid.lags) lags.push_back(k);
   Panel a;
@@ -106,10 +108,7 @@ Figure resid_figure(const std::string& name, const IdentifiedModel& m, const std
 }
 
 Figure mprl_figure(const std::string& name, const AxisDesign& d, const std::string& caption) {
-  Figure f;
-  f.name = name;
-  f.title = "MPRL contours, " + d.axis + " loop";
-  f.caption = caption;
+  Figure f = start(name, "MPRL contours, " + d.axis + " loop", caption);
   Panel p;
   p.xlabel = "kp";
   p.ylabel = "ki";
@@ -138,10 +137,7 @@ Figure mprl_figure(const std::string& name, const AxisDesign& d, const std::stri
 }
 
 Figure step_figure(const std::string& name, const ModeResults& m, const std::string& caption) {
-  Figure f;
-  f.name = name;
-  f.title = "Closed-loop unit steps on the " + m.mode + " models (Table 4)";
-  f.caption = caption;
+  Figure f = start(name, "Closed-loop unit steps on the " + m.mode + " models (Table 4)", caption);
   for (const AxisDesign* d : {&m.heave, &m.yaw}) {
     Panel p;
     p.title = d->axis;
@@ -163,10 +159,7 @@ Figure step_figure(const std::string& name, const ModeResults& m, const std::str
 }
 
 Figure bode_figure(const std::string& name, const AxisDesign& d, const std::string& caption) {
-  Figure f;
-  f.name = name;
-  f.title = "Open-loop frequency response, " + d.axis + " (plant and loops)";
-  f.caption = caption;
+  Figure f = start(name, "Open-loop frequency response, " + d.axis + " (plant and loops)", caption);
   const std::vector<double> w = lti::logspace(-3, 2, 400);
   Panel mag, ph;
   mag.xlabel = ph.xlabel = "frequency (rad/s)";
@@ -190,10 +183,8 @@ Figure bode_figure(const std::string& name, const AxisDesign& d, const std::stri
 }
 
 Figure convergence_figure(const std::string& name, const ModeResults& m, const std::string& caption) {
-  Figure f;
-  f.name = name;
-  f.title = "Best ITAE against evaluations, " + m.mode + " models (mean over runs; MPA with its min-max band)";
-  f.caption = caption;
+  Figure f = start(name, "Best ITAE against evaluations, " + m.mode + " models (mean over runs; MPA with its min-max band)",
+                   caption);
   for (const AxisDesign* d : {&m.heave, &m.yaw}) {
     Panel p;
     p.title = d->axis;
@@ -234,11 +225,10 @@ Figure convergence_figure(const std::string& name, const ModeResults& m, const s
 }
 
 Figure scenario_figure(const std::string& name, const Results& r, int scenario, const std::string& caption) {
-  Figure f;
-  f.name = name;
-  f.title = scenario == 1 ? "Scenario I: heave steps, yaw held at 0 (nonlinear vehicle)"
-                          : "Scenario II: yaw steps, depth held (nonlinear vehicle)";
-  f.caption = caption;
+  Figure f = start(name,
+                   scenario == 1 ? "Scenario I: heave steps, yaw held at 0 (nonlinear vehicle)"
+                                 : "Scenario II: yaw steps, depth held (nonlinear vehicle)",
+                   caption);
   Panel depth, uh, yaw, uy;
   depth.title = "(a) depth";
   depth.ylabel = "depth (m)";
@@ -378,7 +368,6 @@ void write_report(const Results& r, const nlohmann::json& j) {
   std::vector<std::pair<std::string, std::string>> placed;  // (figure name, section) in order
   const IdentifiedModel* tf = find_identified(r, "coupling_tf");
   const IdentifiedModel* ax = find_identified(r, "coupling_armax");
-  const IdentifiedModel* axp = find_identified(r, "coupling_armax_paper");
   const IdentifiedModel* hv = find_identified(r, "heave");
   const IdentifiedModel* yw = find_identified(r, "yaw");
   const ModeResults& pm = r.modes.front();
@@ -389,10 +378,8 @@ void write_report(const Results& r, const nlohmann::json& j) {
     figs.push_back(fit_figure("fig10_armax_fit", *ax, false, "ARMAX model against its training data (Fig 10)."));
     figs.push_back(resid_figure("fig11_armax_resid", *ax, "Residual test of the ARMAX model (Fig 11)."));
     figs.push_back(fit_figure("fig13_armax_validation", *ax, true, "ARMAX model against a distinct validation experiment (Fig 13)."));
-    Figure siso;
-    siso.name = "fig_siso_validation";
-    siso.title = "The SISO models for design, on the validation experiments (eqs 29-30 analogues)";
-    siso.caption = "Heave (depth / vertical thrust) and yaw (heading / differential thrust) models on validation data.";
+    Figure siso = start("fig_siso_validation", "The SISO models for design, on the validation experiments (eqs 29-30 analogues)",
+                        "Heave (depth / vertical thrust) and yaw (heading / differential thrust) models on validation data.");
     for (const IdentifiedModel* m : {hv, yw}) {
       Panel p;
       p.title = fmt::format("{}: {} ({:.1f} % fit)", m->key, m->structure, m->fit_valid);
@@ -502,7 +489,6 @@ void write_report(const Results& r, const nlohmann::json& j) {
     for (const char* n : {"fig07_tf_fit", "fig08_tf_resid", "fig10_armax_fit", "fig11_armax_resid", "fig13_armax_validation",
                           "fig_siso_validation"})
       figure(doc, n);
-    (void)axp;
   }
 
   doc.heading(2, "3. Design: MPRL and MPA");
