@@ -357,7 +357,9 @@ void run(const IdentifyArgs& a) {
                     {"aic", number(c.criteria.aic)},
                     {"bic", number(c.criteria.bic)},
                     {"fit_pct", c.fit_pct},
-                    {"validation_fit_pct", c.validation_fit_pct ? json(*c.validation_fit_pct) : json(nullptr)}});
+                    {"validation_fit_pct", c.validation_fit_pct ? json(*c.validation_fit_pct) : json(nullptr)},
+                    {"parameters", c.parameters}});
+          if (criterion == sysid::Criterion::residuals) x["resid_pass"] = c.resid_pass;
         } else {
           x["error"] = c.error;
         }
@@ -381,8 +383,9 @@ void run(const IdentifyArgs& a) {
       for (int v : c.orders) o += (o.empty() ? "" : " ") + std::to_string(v);
       if (!c.error.empty()) fmt::print("  [{}]  failed: {}\n", o, c.error);
       else
-        fmt::print("  [{}]  AIC {:.6g}  FPE {:.4g}  fit {:.1f} %{}\n", o, c.criteria.aic, c.criteria.fpe, c.fit_pct,
-                   c.validation_fit_pct ? fmt::format("  validation {:.1f} %", *c.validation_fit_pct) : std::string());
+        fmt::print("  [{}]  AIC {:.6g}  FPE {:.4g}  fit {:.1f} %{}{}\n", o, c.criteria.aic, c.criteria.fpe, c.fit_pct,
+                   c.validation_fit_pct ? fmt::format("  validation {:.1f} %", *c.validation_fit_pct) : std::string(),
+                   criterion == sysid::Criterion::residuals ? (c.resid_pass ? "  residuals pass" : "  residuals fail") : "");
     }
   }
   std::string o;
@@ -437,7 +440,7 @@ void add_identify(CLI::App& app) {
   sub->add_option("--time", args->time_column, "Time column")->default_val("t");
   sub->add_option("--detrend", args->detrend, "none, mean or linear (removed from both data sets)")->default_val("linear");
   sub->add_option("--initial-condition", args->initial_condition, "estimate or zero (armax, oe, tf)")->default_val("estimate");
-  sub->add_option("--criterion", args->criterion, "Order search: aic, fpe, bic or validation")->default_val("aic");
+  sub->add_option("--criterion", args->criterion, "Order search: aic, fpe, bic, validation, or residuals (the smallest model that passes both residual tests)")->default_val("aic");
   sub->add_option("--max-iterations", args->max_iterations, "Prediction-error search iterations")->default_val(20);
   sub->add_option("--tolerance", args->tolerance, "Stop when the expected improvement is below this % of the loss")
       ->default_val(0.01);

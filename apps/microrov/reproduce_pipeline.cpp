@@ -79,29 +79,17 @@ IdentifiedModel identify(const std::string& key, const std::string& title, sysid
   return m;
 }
 
-// The smallest ARMAX (fewest parameters, then lowest AIC) whose residuals pass both tests at
-// 99 %: the residual tests decide what the data support, parsimony decides between those.
+// The ARMAX orders the residual tests accept, the smallest first (sysid's Criterion::residuals).
 IdentifiedModel select_armax(const sysid::IdData& train, const sysid::IdData& valid) {
   const std::vector<sysid::OrderCandidate> cands = sysid::select_order(
-      sysid::ModelType::armax, train, &valid, {{2, 4}, {1, 3}, {1, 3}, {1, 1}}, sysid::Criterion::aic);
-  std::vector<const sysid::OrderCandidate*> order;
-  for (const sysid::OrderCandidate& c : cands)
-    if (c.error.empty()) order.push_back(&c);
-  if (order.empty()) throw std::runtime_error("identification: no ARMAX candidate could be estimated");
-  auto size = [](const sysid::OrderCandidate* c) { return c->orders[0] + c->orders[1] + c->orders[2]; };
-  std::stable_sort(order.begin(), order.end(), [&](auto* a, auto* b) { return size(a) < size(b); });
-  for (const sysid::OrderCandidate* c : order) {
-    IdentifiedModel m = identify("coupling_armax", "heave -> yaw coupling, ARMAX (residual-validated orders)",
-                                 sysid::ModelType::armax, c->orders, train, valid);
-    if (m.has_continuous && m.resid.acf_pass && m.resid.ccf_pass) {
-      m.notes.push_back("orders: the smallest of " + std::to_string(order.size()) +
-                        " candidates (na 2-4, nb 1-3, nc 1-3, nk 1) whose residuals pass both tests");
-      return m;
-    }
-  }
-  IdentifiedModel m = identify("coupling_armax", "heave -> yaw coupling, ARMAX (AIC orders)", sysid::ModelType::armax,
-                               cands.front().orders, train, valid);
-  m.notes.push_back("no candidate passes both residual tests: the AIC choice is shown");
+      sysid::ModelType::armax, train, &valid, {{2, 4}, {1, 3}, {1, 3}, {1, 1}}, sysid::Criterion::residuals);
+  if (cands.empty() || !cands.front().error.empty()) throw std::runtime_error("identification: no ARMAX candidate could be estimated");
+  IdentifiedModel m = identify("coupling_armax", "heave -> yaw coupling, ARMAX (residual-validated orders)",
+                               sysid::ModelType::armax, cands.front().orders, train, valid);
+  m.notes.push_back(cands.front().resid_pass
+                        ? "orders: the smallest of " + std::to_string(cands.size()) +
+                              " candidates (na 2-4, nb 1-3, nc 1-3, nk 1) whose residuals pass both tests"
+                        : std::string("no candidate passes both residual tests: the lowest AIC is shown"));
   return m;
 }
 

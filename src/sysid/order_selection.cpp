@@ -10,7 +10,8 @@ Criterion parse_criterion(const std::string& name) {
   if (name == "fpe") return Criterion::fpe;
   if (name == "bic") return Criterion::bic;
   if (name == "validation") return Criterion::validation;
-  throw std::invalid_argument("unknown criterion '" + name + "' (use aic, fpe, bic or validation)");
+  if (name == "residuals") return Criterion::residuals;
+  throw std::invalid_argument("unknown criterion '" + name + "' (use aic, fpe, bic, validation or residuals)");
 }
 
 const char* to_string(Criterion c) {
@@ -19,6 +20,7 @@ const char* to_string(Criterion c) {
     case Criterion::fpe: return "fpe";
     case Criterion::bic: return "bic";
     case Criterion::validation: return "validation";
+    case Criterion::residuals: return "residuals";
   }
   return "?";
 }
@@ -45,6 +47,11 @@ std::vector<OrderCandidate> select_order(ModelType type, const IdData& est, cons
       cand.criteria = m.report().criteria;
       cand.fit_pct = compare(m, est).fit_pct;
       if (val) cand.validation_fit_pct = compare(m, *val).fit_pct;
+      cand.parameters = m.parameter_count();
+      if (criterion == Criterion::residuals) {
+        const ResidResult r = resid(m, est);
+        cand.resid_pass = r.acf_pass && r.ccf_pass;
+      }
     } catch (const std::exception& e) {
       cand.error = e.what();
     }
@@ -60,12 +67,17 @@ std::vector<OrderCandidate> select_order(ModelType type, const IdData& est, cons
       case Criterion::fpe: return k.criteria.fpe;
       case Criterion::bic: return k.criteria.bic;
       case Criterion::validation: return -k.validation_fit_pct.value_or(-1e300);
+      case Criterion::residuals: return k.criteria.aic;
     }
     return 0.0;
   };
   std::stable_sort(out.begin(), out.end(), [&](const OrderCandidate& x, const OrderCandidate& y) {
     if (x.error.empty() != y.error.empty()) return x.error.empty();
     if (!x.error.empty()) return false;
+    if (criterion == Criterion::residuals) {
+      if (x.resid_pass != y.resid_pass) return x.resid_pass;
+      if (x.resid_pass && x.parameters != y.parameters) return x.parameters < y.parameters;
+    }
     return key(x) < key(y);
   });
   return out;

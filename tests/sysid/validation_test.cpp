@@ -188,5 +188,34 @@ TEST(OrderSelection, FindsTheTrueArxOrders) {
   EXPECT_THROW(select_order(ModelType::arx, est, nullptr, {{3, 1}, {1, 1}, {1, 1}}), std::invalid_argument);
 }
 
+// ARX data: models with too few poles fail the residual tests; the residual criterion puts the
+// passing models first, the smallest first. (The truth itself fails now and then: each of the
+// 76 lags is a 1 % test, so even a true model has about an even chance of one lag outside.)
+TEST(OrderSelection, ResidualCriterionPrefersTheSmallestModelThatPassesBothTests) {
+  const Poly a{1.0, -1.5, 0.7}, b{0.0, 1.0, 0.5};
+  const IdData est = testing::armax_data(a, b, {1.0}, 2000, 10.0, 41, 1.0, 1, nullptr);
+  const std::vector<OrderCandidate> r = select_order(ModelType::arx, est, nullptr, {{1, 4}, {1, 3}, {1, 2}}, Criterion::residuals);
+  ASSERT_TRUE(r.front().resid_pass);
+  EXPECT_GE(r.front().parameters, 4u);  // no model smaller than the truth (na 2, nb 2) passes
+  for (const OrderCandidate& c : r) {
+    if (c.orders[0] == 1) {
+      EXPECT_FALSE(c.resid_pass) << "one pole cannot whiten second-order data";
+    }
+  }
+  bool failing = false;
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    if (!r[k].resid_pass) {
+      failing = true;
+      continue;
+    }
+    EXPECT_FALSE(failing) << "a passing candidate after a failing one at " << k;
+    if (k > 0) {
+      EXPECT_LE(r[k - 1].parameters, r[k].parameters);
+    }
+  }
+  EXPECT_TRUE(failing);  // too few poles or the wrong delay fail
+  EXPECT_EQ(parse_criterion("residuals"), Criterion::residuals);
+}
+
 }  // namespace
 }  // namespace microrov::sysid

@@ -16,8 +16,10 @@ struct OrderRange {
 
 // aic, fpe, bic: the information criterion on the estimation data (smaller is better);
 // validation: the simulation fit on the validation data (larger is better; MATLAB's selstruc
-// with validation data).
-enum class Criterion { aic, fpe, bic, validation };
+// with validation data); residuals: the smallest model (fewest parameters, then lowest AIC)
+// whose residuals on the estimation data pass both resid tests at 99 %, the validation a
+// control engineer asks of a model before using it (candidates that fail come after, by AIC).
+enum class Criterion { aic, fpe, bic, validation, residuals };
 Criterion parse_criterion(const std::string& name);
 const char* to_string(Criterion c);
 
@@ -26,6 +28,8 @@ struct OrderCandidate {
   Criteria criteria;                      // on the estimation data
   double fit_pct = 0.0;                   // simulation fit on the estimation data
   std::optional<double> validation_fit_pct;
+  std::size_t parameters = 0;
+  bool resid_pass = false;  // ACF and CCF inside the 99 % band (computed for Criterion::residuals)
   std::string error;  // non-empty: this candidate could not be estimated (why)
 };
 
