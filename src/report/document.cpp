@@ -291,7 +291,7 @@ figcaption .files { display: block; font-size: .85em; margin-top: .2em; }
 .missing-figure { color: #b00020; font-weight: 600; border: 1px solid #b00020; background: #fff0f0; padding: .4em .6em; }
 nav.toc { border: 1px solid #d0d7de; border-radius: 4px; background: #fafbfc; padding: .6em 1.2em; margin: 1em 0 2em; }
 nav.toc .toc-title { font-weight: 600; margin: 0; }
-nav.toc ol { margin: .3em 0; padding-left: 1.4em; }
+nav.toc ul { margin: .3em 0; padding-left: 1.4em; list-style: none; }
 @media print {
   body { max-width: none; padding: 0; font-size: 10.5pt; }
   a { color: inherit; text-decoration: none; }
@@ -478,8 +478,8 @@ std::string Document::html(const std::string& link_dir) const {
       << "<h1>" << inline_html(title_) << "</h1>\n";
   const std::string entries = toc.str();
   if (!entries.empty()) {
-    out << "<nav class=\"toc\" aria-label=\"Contents\">\n<p class=\"toc-title\">Contents</p>\n<ol>\n" << entries
-        << "</ol>\n</nav>\n";
+    out << "<nav class=\"toc\" aria-label=\"Contents\">\n<p class=\"toc-title\">Contents</p>\n<ul>\n" << entries
+        << "</ul>\n</nav>\n";
   }
   out << "<main>\n" << body.str() << "</main>\n<script>" << script << "</script>\n</body>\n</html>\n";
   return out.str();

@@ -125,7 +125,7 @@ TEST(ReproduceCli, FilesArePresentAndTheHtmlShowsEveryFigure) {
 
   // Rendered by a browser: every embedded figure decodes (the report counts them on load).
   const std::string dom = dir + "/dom.html";
-  const std::string cmd = "chromium --headless --no-sandbox --disable-gpu --virtual-time-budget=10000 --dump-dom file://" +
+  const std::string cmd = "chromium --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --virtual-time-budget=10000 --dump-dom file://" +
                           fs::absolute(dir + "/report.html").string() + " >" + dom + " 2>/dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << "headless chromium failed (scripts/setup.sh installs it): " << cmd;
   std::smatch m;
