@@ -5,7 +5,6 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <set>
 
 #include "run_cli.hpp"
@@ -128,11 +127,14 @@ TEST(ReproduceCli, FilesArePresentAndTheHtmlShowsEveryFigure) {
   const std::string cmd = "chromium --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --virtual-time-budget=10000 --dump-dom file://" +
                           fs::absolute(dir + "/report.html").string() + " >" + dom + " 2>/dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << "headless chromium failed (scripts/setup.sh installs it): " << cmd;
-  std::smatch m;
-  const std::string page = slurp(dom);
-  ASSERT_TRUE(std::regex_search(page, m, std::regex("data-figures-loaded=\"(\\d+)/(\\d+)\""))) << "no figure count in the DOM";
-  EXPECT_EQ(m[1].str(), m[2].str()) << "figures missing in the rendered report";
-  EXPECT_EQ(std::stoul(m[2].str()), figures.size());
+  const std::string page = slurp(dom), key = "data-figures-loaded=\"";
+  const std::size_t at = page.find(key);
+  ASSERT_NE(at, std::string::npos) << "no figure count in the DOM";
+  const std::string count = page.substr(at + key.size(), page.find('"', at + key.size()) - at - key.size());  // "ok/total"
+  const std::size_t slash = count.find('/');
+  ASSERT_NE(slash, std::string::npos) << count;
+  EXPECT_EQ(count.substr(0, slash), count.substr(slash + 1)) << "figures missing in the rendered report: " << count;
+  EXPECT_EQ(std::stoul(count.substr(slash + 1)), figures.size());
 }
 
 TEST(ReproduceCli, OneSeedGivesOneResultsJsonApartFromTimings) {
