@@ -10,6 +10,7 @@ add_executable(microrov
   reproduce.cpp
   reproduce_pipeline.cpp
   reproduce_results.cpp
-  reproduce_report.cpp)
-target_link_libraries(microrov PRIVATE microrov::lti microrov::sysid microrov::vehicle microrov::tune microrov::report CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+  reproduce_report.cpp
+  fil.cpp)
+target_link_libraries(microrov PRIVATE microrov::lti microrov::sysid microrov::vehicle microrov::tune microrov::report microrov::fil CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 microrov_warnings(microrov)

@@ -8,6 +8,7 @@
 #include "analyze.hpp"
 #include "cli_support.hpp"
 #include "design.hpp"
+#include "fil.hpp"
 #include "identify.hpp"
 #include "reproduce.hpp"
 #include "simulate.hpp"
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   microrov::cli::add_tune(app);
   microrov::cli::add_design(app);
   microrov::cli::add_reproduce(app);
+  microrov::cli::add_fil(app);
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))

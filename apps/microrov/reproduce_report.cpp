@@ -498,6 +498,18 @@ void write_report(const Results& r, const nlohmann::json& j) {
         "most slack. MPA: {1} agents, {2} iterations, {3} seeded runs, ITAE of the unit step over {4:g} s on the digital loop "
         "(Table 3 bounds: heave [20, 400], yaw [50, 300]); the pagmo peers run at the same budget of {5} evaluations per run.",
         s.mprl_steps, s.agents, s.iterations, s.runs, s.horizon_s, 2ull * s.agents * s.iterations));
+    {
+      Table t;
+      t.caption = "MPRL choices (slack: the least relative margin to Tp, Ts and %OS; negative = a spec missed)";
+      t.header = {"models", "axis", "kp", "ki", "slack", "feasible grid point", "choice"};
+      t.align = "llrrrcl";
+      for (const ModeResults& m : r.modes)
+        for (const AxisDesign* d : {&m.heave, &m.yaw})
+          t.rows.push_back({m.mode, d->axis, fixed(d->mprl.choice.kp, 1), fixed(d->mprl.choice.ki, 1), fixed(d->mprl.choice.slack, 3),
+                            d->mprl.feasible ? "yes" : "no",
+                            d->mprl.feasible ? "lowest gains with the required margin" : "least violation"});
+      doc.table(t);
+    }
     for (const ModeResults& m : r.modes) {
       Table t;
       t.caption = "Campaigns on the " + m.mode + " models (best of the runs; statistics of the runs' final ITAE)";
