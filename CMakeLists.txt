@@ -40,6 +40,8 @@ add_subdirectory(src/vehicle)
 add_subdirectory(src/tune)
 add_subdirectory(src/report)
 add_subdirectory(apps/microrov)
+add_subdirectory(firmware)
+add_subdirectory(fil)
 
 if(MICROROV_BUILD_TESTS)
   enable_testing()

@@ -35,12 +35,19 @@ class MimoController {
   // One control period. surge is an open-loop forward command shared by the rear pair.
   ThrusterCommands<T> update(T depth_sp, T depth, T yaw_sp, T yaw, T surge = T(0)) {
     u_heave_ = heave_.update(depth_sp, depth);
-    u_yaw_ = yaw_.update(yaw_sp, yaw) + c_.heave_to_yaw_ff * u_heave_;
+    u_yaw_ = yaw_.update(yaw_sp, yaw);
+    // Skipped when off: a float multiply-add is ~250 cycles of the firmware's control step.
+    if (c_.heave_to_yaw_ff != T(0)) u_yaw_ += c_.heave_to_yaw_ff * u_heave_;
     ThrusterCommands<T> out;
     out.vertical = clamp(u_heave_, c_.vertical_limit);
     // The differential part keeps priority over surge when a rear thruster saturates: the
     // heading matters more than speed.
     const T yaw_part = clamp(u_yaw_, c_.rear_limit);
+    if (surge == T(0)) {  // the usual case, and ~500 cycles less on the ATmega328P
+      out.left = yaw_part;
+      out.right = -yaw_part;
+      return out;
+    }
     const T room = c_.rear_limit - (yaw_part < T(0) ? -yaw_part : yaw_part);
     const T surge_part = clamp(surge, room);
     out.left = surge_part + yaw_part;

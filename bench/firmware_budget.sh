@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# The firmware's resource budget on the ATmega328P: flash (text + data) <= 16384 B, RAM
+# (data + bss) <= 1024 B, and the worst control step <= 4000 cycles as measured by
+# `microrov fil` (Scenario I, GPIOR0 probe). Builds nothing; exits 1 over budget, 2 when the
+# build lacks the firmware or microrov.
+#   bench/firmware_budget.sh [BUILD_DIR] [FIRMWARE_ELF]   (default build/release)
+set -euo pipefail
+
+build=${1:-build/release}
+elf=${2:-$build/firmware/microrov_fw.elf}
+microrov=$build/apps/microrov/microrov
+flash_max=16384
+ram_max=1024
+step_max=4000
+duration=${FIRMWARE_BUDGET_DURATION:-20}
+
+[ -f "$elf" ] || { echo "firmware_budget: $elf: no such file (build the firmware target)" >&2; exit 2; }
+[ -x "$microrov" ] || { echo "firmware_budget: $microrov: no such program (build the microrov target)" >&2; exit 2; }
+command -v avr-size >/dev/null || { echo "firmware_budget: avr-size not found (gcc-avr/binutils-avr)" >&2; exit 2; }
+
+read -r text data bss _ < <(avr-size "$elf" | awk 'NR == 2 { print $1, $2, $3 }')
+flash=$((text + data))
+ram=$((data + bss))
+
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+if ! "$microrov" fil --scenario 1 --duration "$duration" --elf "$elf" --out "$tmp/fil.csv" >"$tmp/fil.out" 2>&1; then
+  echo "firmware_budget: microrov fil failed:" >&2
+  cat "$tmp/fil.out" >&2
+  exit 2
+fi
+# "emulator: S emulated s per wall s; control step: max N cycles, mean M (K steps)"
+line=$(grep '^emulator:' "$tmp/fil.out")
+speed=$(sed -E 's/^emulator: ([0-9.]+) emulated.*/\1/' <<<"$line")
+step_worst=$(sed -E 's/.*max ([0-9]+) cycles.*/\1/' <<<"$line")
+step_mean=$(sed -E 's/.*mean ([0-9]+) .*/\1/' <<<"$line")
+steps=$(sed -E 's/.*\(([0-9]+) steps\).*/\1/' <<<"$line")
+[[ "$step_worst" =~ ^[0-9]+$ ]] || { echo "firmware_budget: cannot read the cycle count from: $line" >&2; exit 2; }
+
+pct() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", 100 * a / b }'; }
+status=0
+report() {  # name value limit unit
+  local verdict=ok
+  if [ "$2" -gt "$3" ]; then verdict="OVER BUDGET"; status=1; fi
+  printf '%-18s %7s %-6s of %6s (%5s%%)  %s\n' "$1" "$2" "$4" "$3" "$(pct "$2" "$3")" "$verdict"
+}
+echo "firmware: $elf"
+report "flash (text+data)" "$flash" "$flash_max" B
+report "RAM (data+bss)" "$ram" "$ram_max" B
+report "control step max" "$step_worst" "$step_max" cycles
+echo "control step mean: $step_mean cycles over $steps steps (${duration} s of Scenario I; emulator at ${speed}x real time)"
+exit $status

@@ -1,0 +1,49 @@
+#include "microrov/fil/rig.hpp"
+
+#include <cmath>
+
+#include "microrov/vehicle/config.hpp"
+
+namespace microrov::fil {
+
+Rig::Rig(const RigOptions& opt)
+    : opt_(opt),
+      params_(opt.params ? *opt.params : vehicle::default_params()),
+      emu_(opt.elf, opt.eeprom),
+      sim_(params_, opt.seed),
+      outputs_(emu_, params_.vertical.max_command_units, params_.rear.max_command_units),
+      uart_(emu_),
+      cycles_(emu_),
+      ms5837_(emu_),
+      mpu_(emu_),
+      cycles_per_step_(static_cast<std::uint64_t>(std::llround(params_.internal_step_s * cpu_hz))) {}
+
+double Rig::pressure_mbar(double depth_m) const {
+  return opt_.surface_pressure_mbar + opt_.water_density_kg_m3 * opt_.gravity_m_s2 * depth_m / 100.0;
+}
+
+void Rig::hold() {
+  const vehicle::Measurement m = sim_.measure();
+  ms5837_.set_conditions(pressure_mbar(m.depth_m), opt_.water_temperature_c);
+  mpu_.set_yaw_rate(m.yaw_rate_rad_s);
+  commands_ = outputs_.commands();
+  emu_.run_for(cycles_per_step_);
+}
+
+void Rig::step() {
+  const vehicle::Measurement m = sim_.measure();
+  ms5837_.set_conditions(pressure_mbar(m.depth_m), opt_.water_temperature_c);
+  mpu_.set_yaw_rate(m.yaw_rate_rad_s);
+  // Commands as the firmware left them at the end of the previous step, held for this one.
+  commands_ = outputs_.commands();
+  sim_.set_commands(commands_);
+  emu_.run_for(cycles_per_step_);
+  sim_.advance(params_.internal_step_s);
+}
+
+void Rig::run_for(double seconds) {
+  const auto n = static_cast<long long>(std::llround(seconds / params_.internal_step_s));
+  for (long long i = 0; i < n; ++i) step();
+}
+
+}  // namespace microrov::fil

@@ -1,0 +1,16 @@
+# cmake -DAVR_SIZE=avr-size -DELF=fw.elf -DFLASH_MAX=bytes -DRAM_MAX=bytes -P check_budget.cmake
+# Flash = .text + .data (the initial values live in flash); static RAM = .data + .bss.
+execute_process(COMMAND ${AVR_SIZE} ${ELF} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "avr-size failed on ${ELF}")
+endif()
+string(REGEX MATCH "\n[ \t]*([0-9]+)[ \t]+([0-9]+)[ \t]+([0-9]+)" row "${out}")
+if(NOT row)
+  message(FATAL_ERROR "cannot read avr-size output:\n${out}")
+endif()
+math(EXPR flash "${CMAKE_MATCH_1} + ${CMAKE_MATCH_2}")
+math(EXPR ram "${CMAKE_MATCH_2} + ${CMAKE_MATCH_3}")
+message(STATUS "flash ${flash} / ${FLASH_MAX} bytes, static RAM ${ram} / ${RAM_MAX} bytes")
+if(flash GREATER FLASH_MAX OR ram GREATER RAM_MAX)
+  message(FATAL_ERROR "firmware over budget: flash ${flash} (max ${FLASH_MAX}), RAM ${ram} (max ${RAM_MAX})")
+endif()

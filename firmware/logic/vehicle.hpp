@@ -1,0 +1,502 @@
+// The vehicle's logic: MAVLink commands in, the control step, telemetry out. No hardware here:
+// the HAL feeds sensor samples and received frames, calls step() from the control tick, writes
+// the returned thruster commands, and passes a function that sends bytes on the UART. The
+// GoogleTest suite drives this same class with fake time and sensors.
+#ifndef MICROROV_FW_VEHICLE_HPP
+#define MICROROV_FW_VEHICLE_HPP
+
+#include <stdint.h>
+
+#ifdef __AVR__
+#include <stddef.h>
+inline void* operator new(size_t, void* p) noexcept { return p; }  // no <new> in avr-libc
+#else
+#include <new>
+#endif
+
+#include "experiment.hpp"
+#include "heading.hpp"
+#include "microrov/control/mimo_controller.hpp"
+#include "microrov/link/frame.hpp"
+#include "microrov/link/messages.hpp"
+#include "ms5837.hpp"
+#include "params.hpp"
+#include "supervisor.hpp"
+#include "telemetry.hpp"
+
+namespace microrov {
+namespace fw {
+
+using Thrust = control::ThrusterCommands<float>;
+
+// NAMED_VALUE_FLOAT "flags": the bits of a float (exact below 2^24).
+enum Flag : uint16_t {
+  flag_params_defaulted = 1 << 0,  // EEPROM image bad at boot: defaults in use
+  flag_link_lost = 1 << 1,         // link failsafe since the last arming
+  flag_depth_fault = 1 << 2,
+  flag_gyro_fault = 1 << 3,
+  flag_ascending = 1 << 4,         // past DEPTH_MAX_M
+  flag_reset_watchdog = 1 << 5,    // the last reset was the watchdog's
+  flag_reset_brownout = 1 << 6,
+  flag_bias_valid = 1 << 7,        // a gyro bias has been estimated
+  flag_prom_crc_bad = 1 << 8,
+  flag_link_ok = 1 << 9,           // a ground-station heartbeat within LINK_TMO_MS
+};
+
+// Reset causes as MCUSR holds them (PORF, EXTRF, BORF, WDRF).
+enum ResetCause : uint8_t { reset_power = 1, reset_external = 2, reset_brownout = 4, reset_watchdog = 8 };
+
+constexpr uint8_t vehicle_sysid = 1;
+constexpr uint8_t vehicle_compid = 1;          // MAV_COMP_ID_AUTOPILOT1
+
+class Vehicle {
+ public:
+  using Write = void (*)(const uint8_t* data, uint16_t n);
+
+  // Every member starts at zero: a static Vehicle sits in .bss, with no start-up code and no
+  // initial values in flash. begin() sets it up.
+  constexpr Vehicle() {}
+
+  // After the parameters are loaded: latches the rates, builds the controller and queues the
+  // boot messages. write sends bytes to the ground station.
+  void begin(Write write, uint8_t reset_cause) {
+    write_ = write;
+    if (!params_.loaded()) params_.set_defaults();
+    latch_rates();
+    tlm_.request(s_heartbeat | s_reset);
+    reset_cause_ = reset_cause;
+    mimo_ = new (mimo_storage_) control::MimoController<float>(controller_config());
+    if (reset_cause & reset_watchdog) {
+      flags_ |= flag_reset_watchdog;
+      texts_.push(t_reset_watchdog);
+    } else if (reset_cause & reset_brownout) {
+      flags_ |= flag_reset_brownout;
+      texts_.push(t_reset_brownout);
+    } else if (reset_cause & reset_external) {
+      texts_.push(t_reset_external);
+    } else {
+      texts_.push(t_reset_power);
+    }
+    if (params_.defaulted()) {
+      flags_ |= flag_params_defaulted;
+      texts_.push(t_params_defaults);
+    }
+  }
+
+  // ---- sensors (called by the HAL before step) ----
+
+  // One MS5837 result; ok = false for a bus error. Depth from the hydrostatic pressure.
+  void depth_sample(bool ok, const ms5837::Reading& r, uint32_t d1, uint32_t d2) {
+    ok = ok && ms5837::plausible(r, d1, d2);
+    depth_health_.sample(ok);
+    if (!ok) return;
+    depth_ = (static_cast<float>(r.pressure) - surface_) * depth_per_count_;
+  }
+  void depth_sensor_dead(bool prom_crc_bad) {
+    depth_health_.kill();
+    if (prom_crc_bad) {
+      flags_ |= flag_prom_crc_bad;
+      texts_.push(t_prom_crc);
+    }
+  }
+  // One gyro z sample (raw MPU-6050 counts at +-500 deg/s); ok = false for a bus error.
+  void gyro_sample(bool ok, int16_t raw) {
+    gyro_health_.sample(ok);
+    if (!ok) return;
+    heading_.update(raw, ts_, !sup_.armed(), still_counts_);
+  }
+  void gyro_sensor_dead() { gyro_health_.kill(); }
+
+  // ---- received frames ----
+  void on_frame(const link::Frame& f, uint32_t now_ms);
+
+  // ---- the control step, once per tick ----
+  Thrust step(uint32_t now_ms);
+
+  // Telemetry of this tick (after step).
+  void send_telemetry(uint32_t now_ms);
+
+  // ---- what the HAL and the tests look at ----
+  ParamStore& params() { return params_; }
+  const Supervisor& supervisor() const { return sup_; }
+  Mode mode() const { return sup_.mode(); }
+  const HeadingEstimator& heading() const { return heading_; }
+  float depth() const { return depth_; }
+  float depth_setpoint() const { return depth_sp_; }
+  float yaw_setpoint() const { return yaw_sp_; }
+  const Thrust& thrust() const { return out_; }
+  uint16_t flags(uint32_t now_ms) const;
+  uint16_t loop_period_ms() const { return period_ms_; }
+  // The EEPROM writer copies the image of generation g, then reports it written.
+  bool eeprom_dirty() const { return eeprom_gen_ != params_.generation(); }
+  void eeprom_written(uint8_t g) { eeprom_gen_ = g; }
+  const control::MimoController<float>& controller() const {
+    return *mimo_;
+  }
+
+ private:
+  control::MimoConfig<float> controller_config() const;
+  void latch_rates();
+  void apply_gains();
+  void derive();
+  control::MimoController<float>& mimo() {
+    return *mimo_;
+  }
+  __attribute__((noinline)) void rebuild_controller() { mimo() = control::MimoController<float>(controller_config()); }
+  void neutral_sticks() { surge_ = heave_ = yaw_ = 0.0f; }
+  uint16_t hb_timeout_ms() const { return hb_timeout_ms_; }
+  void command(uint16_t cmd, float param1, float param2, uint8_t sysid, uint8_t compid, uint32_t now_ms);
+  void enter_mode(Mode previous);
+  void send_param(uint8_t i);
+  void send_text(Text t);
+  // Packs in place and hands the frame to one out-of-line emit (the header, CRC and write are
+  // then in flash once, not once per message type).
+  template <typename Msg>
+  void send(const Msg& m) {
+    uint8_t buf[link::frame_capacity<Msg>()];
+    m.pack(buf + link::header_len);
+    emit(buf, Msg::id, Msg::crc_extra, Msg::length);
+  }
+  // ATTITUDE and LOCAL_POSITION_NED have one wire shape, time_boot_ms u32 and six floats, of
+  // which the vehicle fills the third (yaw, z) and the sixth (yaw rate, vz): one packer for both.
+  static_assert(link::Attitude::length == 28 && link::LocalPositionNed::length == 28, "time + 6 floats");
+  __attribute__((noinline)) void send_time6(uint8_t id, uint8_t crc_extra, uint32_t t, float third, float sixth) {
+    uint8_t buf[link::frame_capacity<link::Attitude>()] = {};
+    link::put_u32(buf + link::header_len, t);
+    link::put_float(buf + link::header_len + 12, third);
+    link::put_float(buf + link::header_len + 24, sixth);
+    emit(buf, id, crc_extra, 28);
+  }
+  __attribute__((noinline)) void send_named(Named which, float value, uint32_t now_ms) {
+    link::NamedValueFloat n;
+    n.time_boot_ms = now_ms;
+    n.value = value;
+    const char* p = flash_nth(named_names, which);
+    for (uint8_t i = 0; i < sizeof n.name; ++i) {
+      n.name[i] = static_cast<char>(flash_byte(p + i));
+      if (n.name[i] == 0) break;  // the rest stays zero
+    }
+    send(n);
+  }
+  __attribute__((noinline)) void emit(uint8_t* buf, uint8_t id, uint8_t crc_extra, uint8_t len) {
+    write_(buf, link::finish_frame(buf, id, crc_extra, len, seq_++, vehicle_sysid, vehicle_compid));
+  }
+
+  Write write_ = nullptr;
+  ParamStore params_;
+  Supervisor sup_;
+  SensorHealth depth_health_;
+  SensorHealth gyro_health_;
+  HeadingEstimator heading_;
+  Experiment exp_;
+  TelemetryScheduler tlm_;
+  TextQueue texts_;
+  Thrust out_;
+  float ts_ = 0.0f;  // s, set by latch_rates() like the two below
+  float depth_ = 0.0f;
+  float depth_sp_ = 0.0f;
+  float yaw_sp_ = 0.0f;
+  float surge_ = 0.0f;  // manual sticks, command units
+  float heave_ = 0.0f;
+  float yaw_ = 0.0f;
+  uint16_t period_ms_ = 0;
+  uint16_t hb_timeout_ms_ = 0;
+  int16_t still_counts_ = 0;
+  float surface_ = 0.0f;
+  float depth_per_count_ = 0.0f;
+  float rear_per_stick_ = 0.0f;  // command units per MANUAL_CONTROL count
+  float vert_per_stick_ = 0.0f;
+  uint16_t flags_ = 0;
+  uint8_t param_next_ = 0;  // PARAM_REQUEST_LIST progress
+  uint8_t eeprom_gen_ = 0;
+  uint8_t exp_axis_ = 0;
+  uint8_t seq_ = 0;  // MAVLink sequence of our frames
+  uint8_t reset_cause_ = 0;  // MCUSR at reset
+  bool have_depth_sp_ = false;  // a setpoint arrived since the last disarm
+  bool have_yaw_sp_ = false;
+  // Built by begin() (placement new): a member constructed with the object would cost the
+  // AVR a second, throw-away construction in the static initialiser.
+  alignas(control::MimoController<float>) unsigned char mimo_storage_[sizeof(control::MimoController<float>)] = {};
+  control::MimoController<float>* mimo_ = nullptr;
+};
+
+// ------------------------------------------------------------------------------------------
+
+inline control::MimoConfig<float> Vehicle::controller_config() const {
+  control::MimoConfig<float> c;
+  c.heave.kp = params_[p_hv_kp];
+  c.heave.ki = params_[p_hv_ki];
+  c.heave.ts = ts_;
+  c.heave.out_min = -params_[p_vert_max];
+  c.heave.out_max = params_[p_vert_max];
+  c.yaw.kp = params_[p_yaw_kp];
+  c.yaw.ki = params_[p_yaw_ki];
+  c.yaw.ts = ts_;
+  c.yaw.out_min = -params_[p_rear_max];
+  c.yaw.out_max = params_[p_rear_max];
+  c.vertical_limit = params_[p_vert_max];
+  c.rear_limit = params_[p_rear_max];
+  c.heave_to_yaw_ff = params_[p_hv_ff];
+  return c;
+}
+
+inline void Vehicle::latch_rates() {
+  const uint8_t hz = static_cast<uint8_t>(params_[p_ctrl_rate_hz]);
+  period_ms_ = static_cast<uint16_t>((1000u + hz / 2u) / hz);
+  ts_ = static_cast<float>(period_ms_) * 0.001f;
+  tlm_.configure(static_cast<uint8_t>(1000u / period_ms_), static_cast<uint8_t>(params_[p_tlm_hz]));
+  derive();
+}
+
+// Values derived from parameters, kept so that the per-sample work is one multiply.
+inline void Vehicle::derive() {
+  hb_timeout_ms_ = static_cast<uint16_t>(params_[p_link_tmo_ms]);
+  still_counts_ = static_cast<int16_t>(params_[p_gyro_still] * (1.0f / mpu6050::rad_s_per_lsb) + 0.5f);
+  surface_ = params_[p_p_surf_mbar] * 10.0f;                        // 0.1 mbar counts
+  depth_per_count_ = 10.0f / (params_[p_water_rho] * 9.80665f);  // m per 0.1 mbar (10 Pa)
+  rear_per_stick_ = params_[p_rear_max] * 0.001f;
+  vert_per_stick_ = params_[p_vert_max] * 0.002f;
+}
+
+inline void Vehicle::apply_gains() {
+  mimo().heave().set_gains(params_[p_hv_kp], params_[p_hv_ki]);
+  mimo().yaw().set_gains(params_[p_yaw_kp], params_[p_yaw_ki]);
+}
+
+inline uint16_t Vehicle::flags(uint32_t now_ms) const {
+  uint16_t f = flags_;
+  if (sup_.link_lost()) f |= flag_link_lost;
+  if (depth_health_.fault()) f |= flag_depth_fault;
+  if (gyro_health_.fault()) f |= flag_gyro_fault;
+  if (sup_.ascending()) f |= flag_ascending;
+  if (heading_.bias_valid()) f |= flag_bias_valid;
+  if (sup_.link_ok(now_ms, hb_timeout_ms())) f |= flag_link_ok;
+  return f;
+}
+
+inline void Vehicle::on_frame(const link::Frame& f, uint32_t now_ms) {
+  if (f.sysid() == vehicle_sysid) return;  // our own frames echoed, or a clash of ids
+  switch (f.msgid()) {
+    case link::Heartbeat::id:
+      sup_.heartbeat(now_ms);
+      break;
+    case link::CommandLong::id: {
+      // Only the fields used, at their wire offsets (link::CommandLong): param1 0, param2 4,
+      // command 28, target_system 30. A full unpack costs the AVR 150 bytes more.
+      const link::PayloadReader rd(f.payload(), f.payload_len());
+      const uint8_t target = rd.u8(30);
+      if (target == 0 || target == vehicle_sysid) command(rd.u16(28), rd.f32(0), rd.f32(4), f.sysid(), f.compid(), now_ms);
+      break;
+    }
+    case link::ManualControl::id: {
+      // x 0, z 4, r 6, target 10 (link::ManualControl's wire order), read in place.
+      // x forward, r clockwise: +-1000; z ArduSub-style 0..1000 with 500 neutral, up positive,
+      // while the vertical command is positive down.
+      const link::PayloadReader rd(f.payload(), f.payload_len());
+      const uint8_t target = rd.u8(10);
+      if (target != 0 && target != vehicle_sysid) break;
+      surge_ = static_cast<float>(rd.i16(0)) * rear_per_stick_;
+      yaw_ = static_cast<float>(rd.i16(6)) * rear_per_stick_;
+      heave_ = static_cast<float>(500 - rd.i16(4)) * vert_per_stick_;
+      break;
+    }
+    case link::SetPositionTargetLocalNed::id: {
+      // z 12, yaw 40, type_mask 48, target_system 50 (link::SetPositionTargetLocalNed's wire
+      // order), read in place.
+      const link::PayloadReader rd(f.payload(), f.payload_len());
+      const uint8_t target = rd.u8(50);
+      if (target != 0 && target != vehicle_sysid) break;
+      const uint16_t mask = rd.u16(48);
+      const float z = rd.f32(12), yaw = rd.f32(40);
+      if ((mask & link::position_target_z_ignore) == 0 && z == z) {  // NaN compares unequal
+        const float maxd = params_[p_depth_max_m];
+        depth_sp_ = z < 0.0f ? 0.0f : (z > maxd ? maxd : z);
+        have_depth_sp_ = true;
+      }
+      if ((mask & link::position_target_yaw_ignore) == 0 && yaw > -3.0f * pi_f && yaw < 3.0f * pi_f) {  // NaN fails
+        yaw_sp_ = wrap_pi(yaw);
+        have_yaw_sp_ = true;
+      }
+      break;
+    }
+    case link::ParamRequestList::id:
+      param_next_ = 0;
+      tlm_.request(s_param);
+      break;
+    case link::ParamSet::id: {
+      // param_value 0, target_system 4, param_id 6 (link::ParamSet's wire order).
+      const link::PayloadReader rd(f.payload(), f.payload_len());
+      const uint8_t target = rd.u8(4);
+      if (target != 0 && target != vehicle_sysid) break;
+      char id[16];
+      rd.text(6, id);
+      const uint8_t i = ParamStore::find(id);
+      if (i >= param_count) break;  // unknown: no PARAM_VALUE (the station times out)
+      if (params_.set(i, rd.f32(0)) == SetResult::accepted) {
+        if (i <= p_yaw_ki) apply_gains();
+        if (i == p_hv_ff) mimo().set_heave_to_yaw_ff(params_[i]);
+        derive();
+      }
+      send_param(i);  // the value kept, new or old
+      break;
+    }
+    default:
+      break;
+  }
+}
+
+inline void Vehicle::command(uint16_t cmd, float param1, float param2, uint8_t sysid, uint8_t compid, uint32_t now_ms) {
+  const Mode before = sup_.mode();
+  uint8_t result = link::mav_result_unsupported;
+  const bool link_up = sup_.link_ok(now_ms, hb_timeout_ms());
+  if (cmd == link::mav_cmd_component_arm_disarm) {
+    const bool on = param1 > 0.5f;
+    if (on && !sup_.armed()) latch_rates();
+    result = sup_.arm(on, link_up);
+  } else if (cmd == link::mav_cmd_do_set_mode) {
+    const float m = param2;
+    result = (m >= 0.0f && m < static_cast<float>(link::mode_count))
+                 ? sup_.set_mode(static_cast<Mode>(static_cast<uint8_t>(m)), !depth_health_.fault(), !gyro_health_.fault())
+                 : link::mav_result_denied;
+  }
+  if (sup_.mode() != before) enter_mode(before);
+  link::CommandAck a;
+  a.command = cmd;
+  a.result = result;
+  a.target_system = sysid;
+  a.target_component = compid;
+  send(a);
+}
+
+// Mode entries: a hold mode holds the last SET_POSITION_TARGET received since the vehicle was
+// disarmed, or else where the vehicle is; arming starts a fresh controller at the latched rate
+// and the present gains and limits.
+inline void Vehicle::enter_mode(Mode previous) {
+  const Mode m = sup_.mode();
+  if (previous == Mode::disarmed) {
+    rebuild_controller();
+    neutral_sticks();
+  }
+  if (m == Mode::disarmed) have_depth_sp_ = have_yaw_sp_ = false;  // no stale targets next dive
+  if (uses_depth(m) && !uses_depth(previous) && !have_depth_sp_) depth_sp_ = depth_;
+  if (uses_heading(m) && !uses_heading(previous) && !have_yaw_sp_) yaw_sp_ = heading_.heading();
+  if (m == Mode::experiment) {
+    exp_axis_ = static_cast<uint8_t>(params_[p_exp_axis]);
+    exp_.start(static_cast<Profile>(static_cast<uint8_t>(params_[p_exp_profile])), params_[p_exp_amp],
+               static_cast<uint16_t>(params_[p_exp_step_s] / ts_ + 0.5f),
+               static_cast<uint32_t>(params_[p_exp_dur_s] / ts_ + 0.5f), static_cast<uint16_t>(params_[p_exp_seed]));
+  }
+}
+
+__attribute__((noinline)) inline Thrust Vehicle::step(uint32_t now_ms) {
+  const Mode before = sup_.mode();
+  const uint8_t ev = sup_.tick(sup_.link_ok(now_ms, hb_timeout_ms()), depth_health_.fault(), gyro_health_.fault(),
+                               depth_, params_[p_depth_max_m]);
+  if (ev & ev_link_lost) texts_.push(t_link_lost);
+  if (ev & ev_depth_fault) texts_.push(t_depth_fault);
+  if (ev & ev_gyro_fault) texts_.push(t_gyro_fault);
+  if (ev & ev_depth_limit) texts_.push(t_depth_limit);
+  if (ev & ev_to_manual) neutral_sticks();
+  Mode m = sup_.mode();
+  if (m == Mode::experiment && exp_.done()) {
+    sup_.to_manual();
+    neutral_sticks();
+    texts_.push(t_exp_done);
+    m = Mode::manual;
+  }
+  if (m != before) enter_mode(before);
+  tlm_.tick();
+  if (m == Mode::disarmed) {
+    out_ = Thrust{};
+    return out_;
+  }
+  bool depth_auto = uses_depth(m);
+  const bool yaw_auto = uses_heading(m);
+  float heave = heave_, yaw = yaw_, surge = surge_;
+  if (m == Mode::experiment) {
+    const float u = exp_.next();
+    heave = exp_axis_ == 0 ? u : 0.0f;
+    yaw = exp_axis_ == 0 ? 0.0f : u;
+    surge = 0.0f;
+  }
+  if (sup_.ascending()) {
+    depth_auto = false;
+    heave = -params_[p_ascend_cmd];  // up: the vertical command is positive down
+  }
+  // The loops the mode does not close run in manual, tracking the stick, so that closing them
+  // later is bumpless; the feed-forward only helps a closed yaw loop.
+  if (depth_auto) mimo().heave().set_automatic(); else mimo().heave().set_manual(heave);
+  if (yaw_auto) mimo().yaw().set_automatic(); else mimo().yaw().set_manual(yaw);
+  mimo().set_heave_to_yaw_ff(yaw_auto ? params_[p_hv_ff] : 0.0f);
+  // The yaw PI gets the heading error wrapped to [-pi, pi) as its setpoint against a zero
+  // measurement (there is no derivative term to read it), so the vehicle turns the short way.
+  // Loops in manual get their true error too: their integrators track the stick against it,
+  // which is what makes closing them later bumpless.
+  const float yaw_error = wrap_pi(yaw_sp_ - heading_.heading());
+  out_ = mimo().update(depth_sp_, depth_, yaw_error, 0.0f, surge);
+  return out_;
+}
+
+inline void Vehicle::send_param(uint8_t i) {
+  link::ParamValue v;
+  param_name(i, v.param_id);
+  v.param_value = params_[i];
+  v.param_count = param_count;
+  v.param_index = i;
+  v.param_type = link::mav_param_type_real32;
+  send(v);
+}
+
+inline void Vehicle::send_text(Text t) {
+  link::Statustext s;
+  s.severity = text_of(t, s.text);
+  send(s);
+}
+
+inline void Vehicle::send_telemetry(uint32_t now_ms) {
+  if (!texts_.empty()) tlm_.request(s_status);
+  uint8_t sent = 0;
+  for (uint8_t s = tlm_.next(sent); s != 0; s = tlm_.next(sent)) {
+    switch (s) {
+      case s_status: {
+        Text t;
+        if (texts_.pop(t)) send_text(t);
+        if (!texts_.empty()) tlm_.request(s_status);
+        break;
+      }
+      case s_heartbeat: {
+        send(link::vehicle_heartbeat(sup_.mode()));
+        break;
+      }
+      case s_param:
+        if (param_next_ < param_count) send_param(param_next_++);
+        if (param_next_ < param_count) tlm_.request(s_param);
+        break;
+      case s_attitude:  // yaw and yaw rate; roll and pitch are not measured
+        send_time6(link::Attitude::id, link::Attitude::crc_extra, now_ms, heading_.heading(), heading_.rate());
+        break;
+      case s_position:  // z = depth (NED, positive down)
+        send_time6(link::LocalPositionNed::id, link::LocalPositionNed::crc_extra, now_ms, depth_, 0.0f);
+        break;
+      case s_flags:
+        send_named(nv_flags, static_cast<float>(flags(now_ms)), now_ms);
+        break;
+      case s_reset:
+        send_named(nv_reset, static_cast<float>(reset_cause_), now_ms);
+        break;
+      case s_ctrl:
+        send_named(nv_u_heave, mimo().u_heave(), now_ms);
+        send_named(nv_u_yaw, mimo().u_yaw(), now_ms);
+        send_named(nv_depth_sp, depth_sp_, now_ms);
+        send_named(nv_yaw_sp, yaw_sp_, now_ms);
+        break;
+      default:
+        break;
+    }
+  }
+}
+
+}  // namespace fw
+}  // namespace microrov
+
+#endif

@@ -1,0 +1,284 @@
+// End to end with the vehicle's firmware: Scenarios I and II flown by the firmware agree with
+// the host-native closed loop, and the failsafes work through the emulated hardware.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "fil_test_support.hpp"
+#include "microrov/control/specs.hpp"
+#include "microrov/fil/ground_station.hpp"
+#include "microrov/fil/rig.hpp"
+#include "microrov/fil/scenario.hpp"
+#include "microrov/vehicle/config.hpp"
+#include "microrov/vehicle/scenario.hpp"
+#include "microrov/vehicle/simulator.hpp"
+
+namespace microrov::fil {
+namespace {
+
+const std::string firmware = MICROROV_FIL_FIRMWARE_ELF;
+constexpr double duration_s = 60.0;
+// The firmware's link timeout (HB_TIMEOUT's default).
+constexpr double link_timeout_s = 2.5;
+
+double rms_difference(const vehicle::Record& a, const vehicle::Record& b, const std::string& col) {
+  const std::vector<double>& x = a.column(col);
+  const std::vector<double>& y = b.column(col);
+  const std::size_t n = std::min(x.size(), y.size());
+  double s = 0.0;
+  for (std::size_t i = 0; i < n; ++i) s += (x[i] - y[i]) * (x[i] - y[i]);
+  return std::sqrt(s / static_cast<double>(n));
+}
+
+// Peak time, overshoot and 2 % settling time of the true response to the setpoint step at t0
+// (from `from` to `to`), judged over [t0, t1).
+control::AxisPerformance step_performance(const vehicle::Record& r, const std::string& col, double t0, double t1,
+                                          double from, double to) {
+  const std::vector<double>& t = r.column("t");
+  const std::vector<double>& y = r.column(col);
+  const double step = to - from;
+  double peak = -1e300, peak_t = t0, settle_t = t0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < t0 || t[i] >= t1) continue;
+    const double e = (y[i] - from) / step;
+    if (e > peak) {
+      peak = e;
+      peak_t = t[i];
+    }
+    if (std::abs(e - 1.0) > 0.02) settle_t = t[i];
+  }
+  return {true, peak_t - t0, std::max(0.0, (peak - 1.0) * 100.0), settle_t - t0, 1e30, 90.0};
+}
+
+struct Pair {
+  FilScenarioResult fil;
+  vehicle::Record native{vehicle::telemetry_columns()};
+};
+
+Pair fly(int scenario) {
+  Pair p;
+  FilScenarioOptions o;
+  o.elf = firmware;
+  o.scenario = scenario;
+  o.duration_s = duration_s;
+  o.seed = 3;
+  p.fil = run_fil_scenario(o);
+  vehicle::ClosedLoopOptions n = vehicle::default_scenario(scenario);
+  n.heave = o.heave;
+  n.yaw = o.yaw;
+  n.duration_s = duration_s;
+  vehicle::Simulator sim(vehicle::default_params(), o.seed);
+  p.native = vehicle::run_closed_loop(sim, vehicle::default_params(), n);
+  std::printf("scenario %d: %.1f emulated s in %.1f wall s (%.1fx); control step max %llu mean %.0f cycles\n", scenario,
+              p.fil.emulated_s, p.fil.wall_s, p.fil.emulated_s / p.fil.wall_s,
+              static_cast<unsigned long long>(p.fil.cycles.max), p.fil.cycles.mean);
+  return p;
+}
+
+// The firmware's step response (peak time, overshoot, settling) agrees with the native loop's
+// and meets the Section 5 specs where the native one does: with the paper's MPA gains the
+// nonlinear vehicle misses the heave settling time and the yaw overshoot natively too.
+void expect_same_performance(const control::AxisPerformance& fil, const control::AxisPerformance& native,
+                             const control::AxisSpecs& s, const char* what) {
+  const control::AxisVerdict vf = control::check(fil, s), vn = control::check(native, s);
+  std::printf("%s: FIL Tp %.2f s OS %.1f %% Ts %.2f s; native Tp %.2f s OS %.1f %% Ts %.2f s (specs %.0f s, %.0f %%, %.0f s)\n",
+              what, fil.peak_time_s, fil.overshoot_pct, fil.settling_time_s, native.peak_time_s, native.overshoot_pct,
+              native.settling_time_s, s.max_peak_time_s, s.max_overshoot_pct, s.max_settling_time_s);
+  // Noise makes the 2 % settling time jumpy: verdicts are compared where the native value is
+  // clear of the limit by more than the tolerance.
+  constexpr double tol_tp = 0.5, tol_os = 5.0, tol_ts = 2.0;
+  EXPECT_NEAR(fil.peak_time_s, native.peak_time_s, tol_tp) << what;
+  EXPECT_NEAR(fil.overshoot_pct, native.overshoot_pct, tol_os) << what;
+  EXPECT_NEAR(fil.settling_time_s, native.settling_time_s, tol_ts) << what;
+  if (std::abs(native.peak_time_s - s.max_peak_time_s) > tol_tp) {
+    EXPECT_EQ(vf.peak_time, vn.peak_time) << what;
+  }
+  if (std::abs(native.overshoot_pct - s.max_overshoot_pct) > tol_os) {
+    EXPECT_EQ(vf.overshoot, vn.overshoot) << what;
+  }
+  if (std::abs(native.settling_time_s - s.max_settling_time_s) > tol_ts) {
+    EXPECT_EQ(vf.settling_time, vn.settling_time) << what;
+  }
+}
+
+TEST(FirmwareInTheLoop, ScenarioOneAgreesWithTheNativeLoop) {
+  const Pair p = fly(1);
+  ASSERT_EQ(p.fil.record.rows(), p.native.rows());
+  const double dz = rms_difference(p.fil.record, p.native, "depth_true_m");
+  const double dpsi = rms_difference(p.fil.record, p.native, "yaw_true_rad") * 180.0 / std::numbers::pi;
+  std::printf("scenario 1 FIL vs native: depth RMS %.4f m, yaw RMS %.4f deg\n", dz, dpsi);
+  EXPECT_LE(dz, 0.02);
+  EXPECT_LE(dpsi, 1.0);
+  expect_same_performance(step_performance(p.fil.record, "depth_true_m", 10.0, 35.0, 0.5, 1.0),
+                          step_performance(p.native, "depth_true_m", 10.0, 35.0, 0.5, 1.0), control::heave_specs,
+                          "heave step 0.5 -> 1.0 m");
+  EXPECT_EQ(p.fil.resets, 0);
+  EXPECT_GT(p.fil.cycles.steps, 2900u);  // 50 Hz for 60 s
+}
+
+TEST(FirmwareInTheLoop, ScenarioTwoAgreesWithTheNativeLoop) {
+  const Pair p = fly(2);
+  ASSERT_EQ(p.fil.record.rows(), p.native.rows());
+  const double dz = rms_difference(p.fil.record, p.native, "depth_true_m");
+  const double dpsi = rms_difference(p.fil.record, p.native, "yaw_true_rad") * 180.0 / std::numbers::pi;
+  std::printf("scenario 2 FIL vs native: depth RMS %.4f m, yaw RMS %.4f deg\n", dz, dpsi);
+  EXPECT_LE(dz, 0.02);
+  EXPECT_LE(dpsi, 1.0);
+  expect_same_performance(step_performance(p.fil.record, "yaw_true_rad", 10.0, 30.0, 0.0, 0.5),
+                          step_performance(p.native, "yaw_true_rad", 10.0, 30.0, 0.0, 0.5), control::yaw_specs,
+                          "yaw step 0 -> 0.5 rad");
+  EXPECT_EQ(p.fil.resets, 0);
+}
+
+// A booted vehicle with the station's link up, for the failsafe tests.
+struct Session {
+  explicit Session(const std::vector<std::uint8_t>& eeprom = {}) : rig(options(eeprom)), gs(rig.uart()) {
+    rig.settle(1.0, 0.0);
+    run(1.0);
+  }
+  static RigOptions options(const std::vector<std::uint8_t>& eeprom) {
+    RigOptions o;
+    o.elf = firmware;
+    o.eeprom = eeprom;
+    return o;
+  }
+  // Emulated seconds with the vehicle held still, heartbeats at 1 Hz while `beat`.
+  void run(double s, bool beat = true) {
+    const double end = rig.emulator().seconds() + s;
+    while (rig.emulator().seconds() < end) {
+      if (beat && rig.emulator().seconds() >= next_hb) {
+        gs.heartbeat();
+        next_hb = rig.emulator().seconds() + 1.0;
+      }
+      rig.hold();
+      gs.poll();
+    }
+  }
+  // Sends PARAM_SET and returns the value the vehicle answers with (NaN: no answer).
+  float set(const std::string& id, float v) {
+    gs.view().params.erase(id);
+    gs.param_set(id, v);
+    run(0.3);
+    const auto it = gs.view().params.find(id);
+    return it == gs.view().params.end() ? std::nanf("") : it->second;
+  }
+  // The "flags" NAMED_VALUE_FLOAT (waits up to 3 s for the next one).
+  bool flag(unsigned bit) {
+    gs.view().named.erase("flags");
+    for (int i = 0; i < 30 && !gs.view().named.count("flags"); ++i) run(0.1);
+    const auto it = gs.view().named.find("flags");
+    return it != gs.view().named.end() && (static_cast<unsigned>(it->second) & bit) != 0;
+  }
+  bool said(const std::string& text) const {
+    for (const std::string& t : gs.view().statustext)
+      if (t.find(text) != std::string::npos) return true;
+    return false;
+  }
+  Rig rig;
+  GroundStation gs;
+  double next_hb = 0.0;
+};
+
+bool neutral(const vehicle::Commands& c) { return c.vertical == 0.0 && c.left == 0.0 && c.right == 0.0; }
+
+TEST(FirmwareFailsafes, HeartbeatsStopThrustersNeutralSoonAfterTheLinkTimeout) {
+  Session s;
+  s.gs.arm(true);
+  s.gs.set_mode(link::Mode::manual);
+  s.gs.manual(300, 200);  // down and a yaw differential
+  s.run(1.5);
+  ASSERT_FALSE(neutral(s.rig.commands())) << "the sticks should drive the thrusters";
+  // The last heartbeat: from here the link watchdog runs.
+  s.gs.heartbeat();
+  const double last = s.rig.emulator().seconds();
+  double neutral_at = -1.0;
+  while (s.rig.emulator().seconds() < last + 5.0) {
+    s.run(0.01, false);
+    if (neutral_at < 0.0 && neutral(s.rig.commands())) neutral_at = s.rig.emulator().seconds() - last;
+  }
+  std::printf("thrusters neutral %.3f s after the last heartbeat\n", neutral_at);
+  ASSERT_GE(neutral_at, 0.0) << "thrusters still driven 5 s after the heartbeats stopped";
+  EXPECT_LE(neutral_at, link_timeout_s + 1.0);
+  EXPECT_GE(neutral_at, 0.9) << "the failsafe should not trip while heartbeats are due";
+  link::Mode m;
+  ASSERT_TRUE(s.gs.view().heartbeat && s.gs.view().heartbeat->mode(m));
+  EXPECT_EQ(m, link::Mode::disarmed);
+  EXPECT_TRUE(s.said("link lost"));
+}
+
+TEST(FirmwareFailsafes, CorruptedEepromBootsWithDefaultsAndSaysSo) {
+  std::vector<std::uint8_t> saved;
+  {
+    // A vehicle whose EEPROM holds a changed gain.
+    Session s;
+    ASSERT_FLOAT_EQ(s.set("HV_KP", 450.0f), 450.0f);
+    s.run(0.5);  // the EEPROM is written a byte per pass
+    saved = s.rig.emulator().eeprom();
+  }
+  {
+    Session s(saved);
+    EXPECT_FALSE(s.said("defaults"));
+    EXPECT_FALSE(s.flag(1u << 0));
+    // An out-of-range set answers with the value kept: the one from the EEPROM.
+    EXPECT_FLOAT_EQ(s.set("HV_KP", -1.0f), 450.0f);
+  }
+  std::mt19937 rng(7);
+  std::vector<std::uint8_t> garbage(1024);
+  for (std::uint8_t& b : garbage) b = static_cast<std::uint8_t>(rng());
+  for (const std::vector<std::uint8_t>& image : {garbage, [&] {
+         std::vector<std::uint8_t> one = saved;
+         one[5] ^= 0x40;  // one bit flipped in the stored image
+         return one;
+       }()}) {
+    Session s(image);
+    EXPECT_TRUE(s.said("defaults"));
+    EXPECT_TRUE(s.flag(1u << 0)) << "the defaults flag";
+    // HV_KP back at its default: a rejected (out of range) set answers with the value kept.
+    EXPECT_FLOAT_EQ(s.set("HV_KP", -1.0f), 400.0f);
+    EXPECT_EQ(s.rig.emulator().resets(), 0);
+  }
+}
+
+TEST(FirmwareFailsafes, ParamSetNanOrOutOfRangeIsRejected) {
+  Session s;
+  EXPECT_FLOAT_EQ(s.set("HV_KP", 420.0f), 420.0f);
+  EXPECT_FLOAT_EQ(s.set("HV_KP", std::nanf("")), 420.0f);
+  EXPECT_FLOAT_EQ(s.set("HV_KP", std::numeric_limits<float>::infinity()), 420.0f);
+  EXPECT_FLOAT_EQ(s.set("HV_KP", -5.0f), 420.0f);
+  EXPECT_FLOAT_EQ(s.set("HV_KP", 1e9f), 420.0f);
+  EXPECT_FLOAT_EQ(s.set("YAW_KI", 68.0f), 68.0f);
+  EXPECT_FLOAT_EQ(s.set("YAW_KI", std::nanf("")), 68.0f);
+  EXPECT_TRUE(std::isnan(s.set("NO_SUCH_PARAM", 1.0f))) << "an unknown id gets no PARAM_VALUE";
+  EXPECT_FLOAT_EQ(s.set("HV_KP", 430.0f), 430.0f);
+}
+
+TEST(FirmwareFailsafes, RandomBytesOnTheUartNeitherResetNorBreakTheLink) {
+  Session s;
+  std::mt19937 rng(11);
+  for (int burst = 0; burst < 4; ++burst) {
+    std::vector<std::uint8_t> noise(800);
+    for (std::uint8_t& b : noise) b = static_cast<std::uint8_t>(rng());
+    if (burst % 2 == 1)
+      for (std::size_t i = 0; i < noise.size(); i += 37) noise[i] = link::stx;  // many false starts
+    s.gs.raw(noise);
+    s.run(0.2);
+  }
+  s.run(0.5);
+  EXPECT_EQ(s.rig.emulator().resets(), 0);
+  EXPECT_FALSE(s.said("reset: watchdog"));
+  const std::uint64_t beats = s.gs.view().heartbeats;
+  EXPECT_FLOAT_EQ(s.set("HV_KP", 410.0f), 410.0f) << "the link works again";
+  s.gs.arm(true);
+  s.run(1.5);
+  EXPECT_GT(s.gs.view().heartbeats, beats);
+  ASSERT_TRUE(s.gs.view().heartbeat.has_value());
+  EXPECT_TRUE(s.gs.view().heartbeat->armed());
+}
+
+}  // namespace
+}  // namespace microrov::fil
