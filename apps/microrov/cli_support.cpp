@@ -46,4 +46,11 @@ nlohmann::json complex_list(const lti::Roots& r) {
   return a;
 }
 
+vehicle::PiGains parse_gains(const std::string& text, const std::string& what, vehicle::PiGains fallback) {
+  if (text.empty()) return fallback;
+  const std::vector<double> k = parse_numbers(text, what);
+  if (k.size() != 2) throw InputError(what + ": expected two numbers KP,KI");
+  return {k[0], k[1]};
+}
+
 }  // namespace microrov::cli

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "microrov/lti/polynomial.hpp"
+#include "microrov/vehicle/paper_models.hpp"
 
 namespace microrov::cli {
 
@@ -20,6 +21,8 @@ struct InputError : std::invalid_argument {
 // Numbers separated by spaces and/or commas; what names the option in messages.
 std::vector<double> parse_numbers(const std::string& text, const std::string& what);
 double parse_number(const std::string& token, const std::string& what);
+// "KP,KI" as PI gains; fallback when text is empty.
+vehicle::PiGains parse_gains(const std::string& text, const std::string& what, vehicle::PiGains fallback);
 
 nlohmann::json number(double x);                      // "inf"/"-inf" for infinities
 nlohmann::json number(const std::optional<double>& x);  // null when absent

@@ -24,13 +24,6 @@ struct FilArgs {
   bool json = false;
 };
 
-vehicle::PiGains parse_gains(const std::string& text, const std::string& what, vehicle::PiGains fallback) {
-  if (text.empty()) return fallback;
-  const std::vector<double> k = parse_numbers(text, what);
-  if (k.size() != 2) throw InputError(what + ": expected two numbers KP,KI");
-  return {k[0], k[1]};
-}
-
 void run(const FilArgs& a) {
   if (a.out.empty()) throw InputError("--out: an output CSV path is required");
   if (a.duration < 0.0) throw InputError("--duration: must be >= 0 seconds");

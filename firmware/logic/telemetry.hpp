@@ -30,7 +30,7 @@ class TelemetryScheduler {
   // All zero until configure() (no start-up code for a static instance).
   void configure(uint8_t loop_hz, uint8_t tlm_hz) {
     loop_hz_ = loop_hz;
-    div_ = tlm_hz >= loop_hz ? 1 : static_cast<uint8_t>(loop_hz / tlm_hz);
+    div_ = static_cast<uint8_t>(tlm_hz >= loop_hz ? 1 : loop_hz / tlm_hz);
   }
 
   // Marks the streams due at this tick.

@@ -3,4 +3,5 @@ target_link_libraries(cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohman
 target_compile_definitions(cli_tests PRIVATE MICROROV_BIN="$<TARGET_FILE:microrov>")
 add_dependencies(cli_tests microrov)
 microrov_warnings(cli_tests)
+target_precompile_headers(cli_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)

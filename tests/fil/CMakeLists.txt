@@ -48,7 +48,7 @@ endif()
 microrov_warnings(fil_tests)
 # Under LeakSanitizer: simavr keeps its symbol table and IRQ names until exit.
 gtest_discover_tests(fil_tests TEST_PREFIX fil. DISCOVERY_TIMEOUT 120
-                     PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+                     PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 
 # The firmware's budget (flash, RAM, worst control step) is bench/firmware_budget.sh. Flash and
 # RAM are gated by the firmware.Budget test; the control step (4603 cycles measured against 4000)

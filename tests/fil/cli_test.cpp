@@ -35,9 +35,13 @@ CliRun microrov(const std::string& args) {
   return r;
 }
 
-const std::string out_csv = (std::filesystem::temp_directory_path() / "microrov_fil_cli_test.csv").string();
+// One file per test: CTest may run them at the same time.
+std::string out_path(const char* test) {
+  return (std::filesystem::temp_directory_path() / (std::string("microrov_fil_cli_") + test + ".csv")).string();
+}
 
 TEST(FilCli, RefusesAMissingOrForeignFirmware) {
+  const std::string out_csv = out_path("refuses");
   CliRun r = microrov("fil --scenario 1 --elf /nonexistent/fw.elf --out " + out_csv);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("/nonexistent/fw.elf"), std::string::npos) << r.out;
@@ -56,6 +60,7 @@ TEST(FilCli, RefusesAMissingOrForeignFirmware) {
 
 #ifdef MICROROV_FIL_HAVE_FIRMWARE
 TEST(FilCli, FliesScenarioOneOnTheFirmwareAndWritesTheRecord) {
+  const std::string out_csv = out_path("flies");
   const CliRun r = microrov("fil --scenario 1 --duration 4 --seed 2 --heave-pi 400,104 --json --out " + out_csv);
   ASSERT_EQ(r.code, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
