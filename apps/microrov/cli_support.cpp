@@ -46,6 +46,14 @@ nlohmann::json complex_list(const lti::Roots& r) {
   return a;
 }
 
+nlohmann::json model_json(const lti::TransferFunction& g) {
+  return {{"num", g.num()},
+          {"den", g.den()},
+          {"poles", complex_list(lti::poles(g))},
+          {"zeros", complex_list(lti::zeros(g))},
+          {"dcgain", number(lti::dcgain(g))}};
+}
+
 vehicle::PiGains parse_gains(const std::string& text, const std::string& what, vehicle::PiGains fallback) {
   if (text.empty()) return fallback;
   const std::vector<double> k = parse_numbers(text, what);

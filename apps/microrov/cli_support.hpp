@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "microrov/lti/polynomial.hpp"
+#include "microrov/lti/transfer_function.hpp"
 #include "microrov/vehicle/paper_models.hpp"
 
 namespace microrov::cli {
@@ -27,5 +28,7 @@ vehicle::PiGains parse_gains(const std::string& text, const std::string& what, v
 nlohmann::json number(double x);                      // "inf"/"-inf" for infinities
 nlohmann::json number(const std::optional<double>& x);  // null when absent
 nlohmann::json complex_list(const lti::Roots& r);      // [[re, im], ...]
+// A continuous model as identify and reproduce write it: num, den, poles, zeros, dcgain.
+nlohmann::json model_json(const lti::TransferFunction& g);
 
 }  // namespace microrov::cli

@@ -97,14 +97,6 @@ json per_input(const std::vector<lti::Poly>& ps, bool std_dev) {
   return a;
 }
 
-json tf_json(const lti::TransferFunction& g) {
-  return {{"num", g.num()},
-          {"den", g.den()},
-          {"poles", complex_list(lti::poles(g))},
-          {"zeros", complex_list(lti::zeros(g))},
-          {"dcgain", number(lti::dcgain(g))}};
-}
-
 json resid_json(const sysid::ResidResult& r, std::size_t inputs) {
   json j{{"acf_pass", r.acf_pass},
          {"ccf_pass", r.ccf_pass},
@@ -287,7 +279,7 @@ void run(const IdentifyArgs& a) {
       model["continuous_error"] = cont_error;
     } else {
       auto cj = [&](const sysid::ContinuousModel& c) {
-        json x = tf_json(c.tf);
+        json x = model_json(c.tf);
         x["iodelay"] = c.iodelay_s;
         x["states_added"] = c.states_added;
         if (m.tf) {

@@ -12,11 +12,6 @@ namespace {
 
 using nlohmann::json;
 
-json tf_json(const lti::TransferFunction& g) {
-  return {{"num", g.num()}, {"den", g.den()}, {"poles", complex_list(lti::poles(g))}, {"zeros", complex_list(lti::zeros(g))},
-          {"dcgain", number(lti::dcgain(g))}};
-}
-
 json resid_json(const sysid::ResidResult& r) {
   return {{"acf_pass", r.acf_pass},           {"ccf_pass", r.ccf_pass},     {"acf_bound", r.acf_bound},
           {"ccf_bound", r.ccf_bound.front()}, {"acf_violations", r.acf_violations},
@@ -35,7 +30,7 @@ json identified_json(const IdentifiedModel& m) {
           {"resid", resid_json(m.resid)},
           // model.continuous is what `--model F.json` reads
           {"model", {{"type", sysid::to_string(m.model.type)},
-                     {"continuous", m.has_continuous ? tf_json(m.continuous) : json(nullptr)}}},
+                     {"continuous", m.has_continuous ? model_json(m.continuous) : json(nullptr)}}},
           {"notes", m.notes}};
 }
 
@@ -98,7 +93,7 @@ json axis_json(const AxisDesign& d) {
   json camps = json::array();
   for (const tune::CampaignResult& c : d.campaigns) camps.push_back(campaign_json(c));
   const tune::GridPoint& g = d.mprl.choice;
-  return {{"plant", tf_json(d.plant)},
+  return {{"plant", model_json(d.plant)},
           {"specs", specs_json(specs)},
           {"mprl",
            {{"grid", {{"kp", {d.mprl.kp_values.front(), d.mprl.kp_values.back(), d.mprl.kp_values.size()}},
