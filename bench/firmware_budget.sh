@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The firmware's resource budget on the ATmega328P: flash (text + data) <= 16384 B, RAM
 # (data + bss) <= 1024 B, and the worst control step <= 4000 cycles as measured by
-# `microrov fil` (Scenario I, GPIOR0 probe). Builds nothing; exits 1 over budget, 2 when the
-# build lacks the firmware or microrov.
+# `microrov fil` (Scenarios I and II, GPIOR0 probe). Builds nothing; exits 1 over budget, 2 when
+# the build lacks the firmware or microrov. CTest runs it as firmware.BudgetWithCycles.
 #   bench/firmware_budget.sh [BUILD_DIR] [FIRMWARE_ELF]   (default build/release)
 set -euo pipefail
 
@@ -24,18 +24,30 @@ ram=$((data + bss))
 
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-if ! "$microrov" fil --scenario 1 --duration "$duration" --elf "$elf" --out "$tmp/fil.csv" >"$tmp/fil.out" 2>&1; then
-  echo "firmware_budget: microrov fil failed:" >&2
-  cat "$tmp/fil.out" >&2
-  exit 2
-fi
-# "emulator: S emulated s per wall s; control step: max N cycles, mean M (K steps)"
-line=$(grep '^emulator:' "$tmp/fil.out")
-speed=$(sed -E 's/^emulator: ([0-9.]+) emulated.*/\1/' <<<"$line")
-step_worst=$(sed -E 's/.*max ([0-9]+) cycles.*/\1/' <<<"$line")
-step_mean=$(sed -E 's/.*mean ([0-9]+) .*/\1/' <<<"$line")
-steps=$(sed -E 's/.*\(([0-9]+) steps\).*/\1/' <<<"$line")
-[[ "$step_worst" =~ ^[0-9]+$ ]] || { echo "firmware_budget: cannot read the cycle count from: $line" >&2; exit 2; }
+# The worst case: both scenarios with a tuned controller (MPRL gains on the identified models)
+# and the heave->yaw feed-forward on, whose multiply the paper's controller does not pay.
+controller=(--heave-pi 750.85,188.51 --yaw-pi 147.80,46.61 --heave-to-yaw-ff -0.1016)
+step_worst=0 step_sum=0 steps=0 speeds=""
+for scenario in 1 2; do
+  if ! "$microrov" fil --scenario $scenario --duration "$duration" --elf "$elf" "${controller[@]}" \
+      --out "$tmp/fil$scenario.csv" >"$tmp/fil.out" 2>&1; then
+    echo "firmware_budget: microrov fil --scenario $scenario failed:" >&2
+    cat "$tmp/fil.out" >&2
+    exit 2
+  fi
+  # "emulator: S emulated s per wall s; control step: max N cycles, mean M (K steps)"
+  line=$(grep '^emulator:' "$tmp/fil.out")
+  worst=$(sed -E 's/.*max ([0-9]+) cycles.*/\1/' <<<"$line")
+  mean=$(sed -E 's/.*mean ([0-9]+) .*/\1/' <<<"$line")
+  n=$(sed -E 's/.*\(([0-9]+) steps\).*/\1/' <<<"$line")
+  [[ "$worst" =~ ^[0-9]+$ && "$mean" =~ ^[0-9]+$ && "$n" =~ ^[0-9]+$ ]] ||
+    { echo "firmware_budget: cannot read the cycle counts from: $line" >&2; exit 2; }
+  [ "$worst" -gt "$step_worst" ] && step_worst=$worst
+  step_sum=$((step_sum + mean * n))
+  steps=$((steps + n))
+  speeds="$speeds $(sed -E 's/^emulator: ([0-9.]+) emulated.*/\1/' <<<"$line")x"
+done
+step_mean=$((step_sum / steps))
 
 pct() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", 100 * a / b }'; }
 status=0
@@ -48,5 +60,5 @@ echo "firmware: $elf"
 report "flash (text+data)" "$flash" "$flash_max" B
 report "RAM (data+bss)" "$ram" "$ram_max" B
 report "control step max" "$step_worst" "$step_max" cycles
-echo "control step mean: $step_mean cycles over $steps steps (${duration} s of Scenario I; emulator at ${speed}x real time)"
+echo "control step mean: $step_mean cycles over $steps steps (${duration} s of Scenarios I and II; emulator at${speeds} real time)"
 exit $status

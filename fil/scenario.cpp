@@ -62,7 +62,8 @@ FilScenarioResult run_fil_scenario(const FilScenarioOptions& opt) {
   if (!hold_until(rig, gs, next_hb, 5.0, [&] { return gs.view().heartbeats > 0; }))
     throw std::runtime_error(opt.elf + ": no HEARTBEAT from the firmware within 5 s of boot");
   const std::pair<const char*, double> gains[] = {
-      {"HV_KP", opt.heave.kp}, {"HV_KI", opt.heave.ki}, {"YAW_KP", opt.yaw.kp}, {"YAW_KI", opt.yaw.ki}};
+      {"HV_KP", opt.heave.kp}, {"HV_KI", opt.heave.ki}, {"YAW_KP", opt.yaw.kp}, {"YAW_KI", opt.yaw.ki},
+      {"HV_FF", opt.heave_to_yaw_ff}};
   for (const auto& [id, value] : gains) {
     const float v = static_cast<float>(value);
     bool ok = false;

@@ -11,9 +11,11 @@ endif()
 
 set(fw_sources main.cpp avr/uart.cpp avr/twi.cpp avr/pwm.cpp avr/tick.cpp avr/system.cpp avr/eeprom.cpp
                avr/sensors.cpp)
-# -mcall-prologues, -mstrict-X and a low inline limit are worth about 2 KB of flash here.
+# -mcall-prologues, -mstrict-X and a low inline limit are worth about 2 KB of flash here; the
+# three -fno-* loop and wide-type passes another 200 B (GCC 5's -Os unrolls and splits for speed).
 set(fw_flags -mmcu=atmega328p -DF_CPU=16000000UL -Os -std=gnu++14 -fno-exceptions -fno-rtti
              -ffunction-sections -fdata-sections -mcall-prologues -mstrict-X -finline-limit=3
+             -fno-move-loop-invariants -fno-tree-loop-ivcanon -fno-split-wide-types
              -Wall -Wextra -Werror
              -I${PROJECT_SOURCE_DIR}/include -I${CMAKE_CURRENT_SOURCE_DIR})
 file(GLOB fw_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/logic/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/avr/*.hpp
@@ -51,4 +53,8 @@ if(MICROROV_BUILD_TESTS)
   add_test(NAME firmware.Budget
            COMMAND ${CMAKE_COMMAND} -DAVR_SIZE=${MICROROV_AVR_SIZE} -DELF=${fw_elf} -DFLASH_MAX=16384 -DRAM_MAX=1024
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_budget.cmake)
+  # The same limits and the worst control step in the emulator (needs microrov, built with the
+  # tests): 20 emulated seconds of each scenario.
+  add_test(NAME firmware.BudgetWithCycles
+           COMMAND bash ${PROJECT_SOURCE_DIR}/bench/firmware_budget.sh ${CMAKE_BINARY_DIR} ${fw_elf})
 endif()

@@ -21,6 +21,7 @@ int16_t received_crc_extra(uint32_t id) {
   switch (static_cast<uint8_t>(id)) {
     case link::Heartbeat::id: return link::Heartbeat::crc_extra;
     case link::ParamRequestList::id: return link::ParamRequestList::crc_extra;
+    case link::ParamRequestRead::id: return link::ParamRequestRead::crc_extra;
     case link::ParamSet::id: return link::ParamSet::crc_extra;
     case link::ManualControl::id: return link::ManualControl::crc_extra;
     case link::CommandLong::id: return link::CommandLong::crc_extra;
@@ -79,6 +80,9 @@ int main() {
   if (!gyro_alive) vehicle.gyro_sensor_dead();
 
   for (;;) {
+    // A requested reboot (disarmed only) stalls the loop: the transmit interrupt still sends
+    // the reply, and the watchdog resets the vehicle within 120 ms, as for any stalled loop.
+    if (vehicle.reboot_requested()) for (;;) {}
     hal::watchdog_pet();
     uint8_t b;
     while (hal::uart_read(b)) rx.push(b, on_frame);

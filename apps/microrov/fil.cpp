@@ -20,6 +20,7 @@ struct FilArgs {
   double duration = 0.0;
   std::uint64_t seed = 1;
   std::string heave_pi, yaw_pi;
+  double ff = 0.0;
   std::string out;
   bool json = false;
 };
@@ -35,6 +36,7 @@ void run(const FilArgs& a) {
   if (!std::filesystem::exists(o.elf)) throw InputError("--elf: " + o.elf + ": no such file (build the firmware target)");
   o.heave = parse_gains(a.heave_pi, "--heave-pi", o.heave);
   o.yaw = parse_gains(a.yaw_pi, "--yaw-pi", o.yaw);
+  o.heave_to_yaw_ff = a.ff;
   o.duration_s = a.duration;
   o.seed = a.seed;
   fil::FilScenarioResult r = fil::run_fil_scenario(o);
@@ -76,6 +78,9 @@ void add_fil(CLI::App& app) {
   sub->add_option("--seed", args->seed, "Seed of the sensor noise")->default_val(1);
   sub->add_option("--heave-pi", args->heave_pi, "Heave PI gains KP,KI sent as PARAM_SET (default: 400,104)");
   sub->add_option("--yaw-pi", args->yaw_pi, "Yaw PI gains KP,KI sent as PARAM_SET (default: 270,68)");
+  sub->add_option("--heave-to-yaw-ff", args->ff, "HV_FF sent as PARAM_SET: u_yaw += K u_heave")
+      ->check(CLI::Range(-2.0, 2.0))
+      ->default_val(0.0);
   sub->add_option("--out", args->out, "Output CSV (a JSON sidecar F.json records seed, firmware and timing)")->required();
   sub->add_flag("--json", args->json, "Print a JSON summary");
   sub->callback([args] { run(*args); });

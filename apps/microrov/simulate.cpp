@@ -26,6 +26,7 @@ struct SimulateArgs {
   double depth = 1.0;
   std::string plant = "nonlinear";
   std::string heave_pi, yaw_pi;
+  double ff = 0.0;
   bool ideal_sensors = false;
   bool json = false;
 };
@@ -58,6 +59,7 @@ void run(const SimulateArgs& a) {
     vehicle::ClosedLoopOptions o = vehicle::default_scenario(a.scenario == "1" ? 1 : 2);
     o.heave = parse_gains(a.heave_pi, "--heave-pi", o.heave);
     o.yaw = parse_gains(a.yaw_pi, "--yaw-pi", o.yaw);
+    o.heave_to_yaw_ff = a.ff;
     if (a.duration > 0.0) o.duration_s = a.duration;
     rec = vehicle::run_closed_loop(*plant, p, o);
   } else {
@@ -93,6 +95,9 @@ void add_simulate(CLI::App& app) {
   sub->add_option("--plant", args->plant, "nonlinear (the simulator) or paper (the paper's transfer functions)")->default_val("nonlinear");
   sub->add_option("--heave-pi", args->heave_pi, "Heave PI gains KP,KI (default: the paper's MPA 400,104)");
   sub->add_option("--yaw-pi", args->yaw_pi, "Yaw PI gains KP,KI (default: the paper's MPA 270,68)");
+  sub->add_option("--heave-to-yaw-ff", args->ff, "Scenarios: u_yaw += K u_heave, K from the models (reproduce reports it)")
+      ->check(CLI::Range(-2.0, 2.0))
+      ->default_val(0.0);
   sub->add_flag("--ideal-sensors", args->ideal_sensors, "Switch off sensor noise, bias and quantisation");
   sub->add_flag("--json", args->json, "Print a JSON summary");
   sub->callback([args] { run(*args); });

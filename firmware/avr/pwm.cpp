@@ -14,13 +14,12 @@ namespace microrov {
 namespace fw {
 namespace hal {
 namespace {
-// |u| in units -> 0..255: one float conversion, then |u| k / 256 with k = 256 * 255 / full
-// scale rounded up (131 for 500, 218 for 300; the product stays within 16 bits).
-uint8_t duty(float u, uint16_t full_scale, uint16_t k) {
-  int16_t m = static_cast<int16_t>(u);
-  if (m < 0) m = static_cast<int16_t>(-m);
-  if (static_cast<uint16_t>(m) >= full_scale) return 255;
-  return static_cast<uint8_t>((static_cast<uint16_t>(m) * k) >> 8);
+// |u| in units -> 0..255, rounded to the nearest count: truncating would take up to a count
+// (1.2 units on a rear thruster) off every command, a gain loss the small commands of a settled
+// loop feel most.
+uint8_t duty(float u, float counts_per_unit) {
+  const float c = __builtin_fabsf(u) * counts_per_unit + 0.5f;
+  return c >= 255.0f ? 255 : static_cast<uint8_t>(c);
 }
 }  // namespace
 
@@ -38,17 +37,17 @@ void pwm_init() {
 }
 
 void pwm_write(const control::ThrusterCommands<float>& u) {
-  const uint8_t v = duty(u.vertical, 500, 131), l = duty(u.left, 300, 218), r = duty(u.right, 300, 218);
+  const uint8_t v = duty(u.vertical, 255.0f / 500.0f), l = duty(u.left, 255.0f / 300.0f), r = duty(u.right, 255.0f / 300.0f);
   OCR1A = v;
   OCR0A = l;
   OCR0B = r;
   TCCR1A = static_cast<uint8_t>(_BV(WGM10) | (v ? _BV(COM1A1) : 0));
   TCCR0A = static_cast<uint8_t>(_BV(WGM01) | _BV(WGM00) | (l ? _BV(COM0A1) : 0) | (r ? _BV(COM0B1) : 0));
   uint8_t pd = PORTD & static_cast<uint8_t>(~(_BV(PD4) | _BV(PD7)));
-  if (!(u.left < 0.0f)) pd |= _BV(PD7);
-  if (!(u.right < 0.0f)) pd |= _BV(PD4);
+  if (!__builtin_signbit(u.left)) pd |= _BV(PD7);  // the sign bit: no float compare
+  if (!__builtin_signbit(u.right)) pd |= _BV(PD4);
   PORTD = pd;
-  if (!(u.vertical < 0.0f)) PORTB |= _BV(PB0); else PORTB &= static_cast<uint8_t>(~_BV(PB0));
+  if (!__builtin_signbit(u.vertical)) PORTB |= _BV(PB0); else PORTB &= static_cast<uint8_t>(~_BV(PB0));
 }
 
 }  // namespace hal

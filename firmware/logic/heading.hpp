@@ -14,11 +14,16 @@ namespace fw {
 constexpr float pi_f = 3.14159265f;
 constexpr float two_pi_f = 6.28318531f;
 
-// Wraps an angle difference to [-pi, pi); one correction suffices for |a| < 3 pi.
+// Wraps an angle difference to [-pi, pi); one correction suffices for |a| < 3 pi. |a| is
+// compared with pi on the bit patterns (non-negative floats order as their bits do): one integer
+// comparison in the control step instead of two float library calls on the AVR.
+constexpr uint32_t pi_f_bits = 0x40490FDBu;  // the bits of pi_f (tests/firmware check it)
 inline float wrap_pi(float a) {
-  if (a >= pi_f) a -= two_pi_f;
-  if (a < -pi_f) a += two_pi_f;
-  return a;
+  uint32_t b;
+  __builtin_memcpy(&b, &a, sizeof b);
+  const uint32_t mag = b & 0x7FFFFFFFu;
+  if (mag < pi_f_bits || (mag == pi_f_bits && (b >> 31) != 0)) return a;  // in [-pi, pi) already
+  return a - __builtin_copysignf(two_pi_f, a);
 }
 
 namespace mpu6050 {

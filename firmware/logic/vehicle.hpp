@@ -28,6 +28,8 @@ namespace microrov {
 namespace fw {
 
 using Thrust = control::ThrusterCommands<float>;
+// The loops without the derivative and back-calculation the firmware never uses (flash).
+using Controller = control::MimoController<float, control::PiLean>;
 
 // NAMED_VALUE_FLOAT "flags": the bits of a float (exact below 2^24).
 enum Flag : uint16_t {
@@ -65,7 +67,7 @@ class Vehicle {
     latch_rates();
     tlm_.request(s_heartbeat | s_reset);
     reset_cause_ = reset_cause;
-    mimo_ = new (mimo_storage_) control::MimoController<float>(controller_config());
+    mimo_ = new (mimo_storage_) Controller(controller_config());
     if (reset_cause & reset_watchdog) {
       flags_ |= flag_reset_watchdog;
       texts_.push(t_reset_watchdog);
@@ -127,10 +129,13 @@ class Vehicle {
   const Thrust& thrust() const { return out_; }
   uint16_t flags(uint32_t now_ms) const;
   uint16_t loop_period_ms() const { return period_ms_; }
+  // MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN was accepted: the HAL stops petting the watchdog, which
+  // resets the vehicle (the same path as a stalled loop).
+  bool reboot_requested() const { return reboot_; }
   // The EEPROM writer copies the image of generation g, then reports it written.
   bool eeprom_dirty() const { return eeprom_gen_ != params_.generation(); }
   void eeprom_written(uint8_t g) { eeprom_gen_ = g; }
-  const control::MimoController<float>& controller() const {
+  const Controller& controller() const {
     return *mimo_;
   }
 
@@ -139,13 +144,13 @@ class Vehicle {
   void latch_rates();
   void apply_gains();
   void derive();
-  control::MimoController<float>& mimo() {
+  Controller& mimo() {
     return *mimo_;
   }
-  __attribute__((noinline)) void rebuild_controller() { mimo() = control::MimoController<float>(controller_config()); }
+  __attribute__((noinline)) void rebuild_controller() { mimo() = Controller(controller_config()); }
   void neutral_sticks() { surge_ = heave_ = yaw_ = 0.0f; }
   uint16_t hb_timeout_ms() const { return hb_timeout_ms_; }
-  void command(uint16_t cmd, float param1, float param2, uint8_t sysid, uint8_t compid, uint32_t now_ms);
+  void command(const link::PayloadReader& rd, uint8_t sysid, uint8_t compid, uint32_t now_ms);
   void enter_mode(Mode previous);
   void send_param(uint8_t i);
   void send_text(Text t);
@@ -177,6 +182,17 @@ class Vehicle {
       if (n.name[i] == 0) break;  // the rest stays zero
     }
     send(n);
+  }
+  // SERVO_OUTPUT_RAW: servo1 vertical, servo2 left, servo3 right as 1500 + the command in
+  // thrust-command units (the simulator's and the CSV's), truncated: 1000..2000 at the vertical
+  // thruster's +-500, 1200..1800 at the rear's +-300. servo4..8 zero (unused).
+  __attribute__((noinline)) void send_servos(uint32_t now_ms) {
+    uint8_t buf[link::frame_capacity<link::ServoOutputRaw>()] = {};
+    uint8_t* p = buf + link::header_len;
+    link::put_u32(p, now_ms * 1000u);
+    const float u[3] = {out_.vertical, out_.left, out_.right};
+    for (uint8_t i = 0; i < 3; ++i) link::put_u16(p + 4 + 2 * i, static_cast<uint16_t>(1500 + static_cast<int16_t>(u[i])));
+    emit(buf, link::ServoOutputRaw::id, link::ServoOutputRaw::crc_extra, link::ServoOutputRaw::length);
   }
   __attribute__((noinline)) void emit(uint8_t* buf, uint8_t id, uint8_t crc_extra, uint8_t len) {
     write_(buf, link::finish_frame(buf, id, crc_extra, len, seq_++, vehicle_sysid, vehicle_compid));
@@ -214,10 +230,12 @@ class Vehicle {
   uint8_t reset_cause_ = 0;  // MCUSR at reset
   bool have_depth_sp_ = false;  // a setpoint arrived since the last disarm
   bool have_yaw_sp_ = false;
+  bool reboot_ = false;
+
   // Built by begin() (placement new): a member constructed with the object would cost the
   // AVR a second, throw-away construction in the static initialiser.
-  alignas(control::MimoController<float>) unsigned char mimo_storage_[sizeof(control::MimoController<float>)] = {};
-  control::MimoController<float>* mimo_ = nullptr;
+  alignas(Controller) unsigned char mimo_storage_[sizeof(Controller)] = {};
+  Controller* mimo_ = nullptr;
 };
 
 // ------------------------------------------------------------------------------------------
@@ -281,11 +299,11 @@ inline void Vehicle::on_frame(const link::Frame& f, uint32_t now_ms) {
       sup_.heartbeat(now_ms);
       break;
     case link::CommandLong::id: {
-      // Only the fields used, at their wire offsets (link::CommandLong): param1 0, param2 4,
-      // command 28, target_system 30. A full unpack costs the AVR 150 bytes more.
+      // Read in place (a full unpack costs the AVR 150 bytes more): link::CommandLong's wire
+      // order has param1..7 at 0, 4, .. 24, command 28, target_system 30.
       const link::PayloadReader rd(f.payload(), f.payload_len());
       const uint8_t target = rd.u8(30);
-      if (target == 0 || target == vehicle_sysid) command(rd.u16(28), rd.f32(0), rd.f32(4), f.sysid(), f.compid(), now_ms);
+      if (target == 0 || target == vehicle_sysid) command(rd, f.sysid(), f.compid(), now_ms);
       break;
     }
     case link::ManualControl::id: {
@@ -323,21 +341,27 @@ inline void Vehicle::on_frame(const link::Frame& f, uint32_t now_ms) {
       param_next_ = 0;
       tlm_.request(s_param);
       break;
+    case link::ParamRequestRead::id:
     case link::ParamSet::id: {
-      // param_value 0, target_system 4, param_id 6 (link::ParamSet's wire order).
+      // One reader for both: PARAM_SET has param_value 0, target_system 4, param_id 6;
+      // PARAM_REQUEST_READ param_index 0 (-1: by name), target_system 2, param_id 4.
       const link::PayloadReader rd(f.payload(), f.payload_len());
-      const uint8_t target = rd.u8(4);
+      const bool set = f.msgid() == link::ParamSet::id;
+      const uint8_t at = set ? 4 : 2;
+      const uint8_t target = rd.u8(at);
       if (target != 0 && target != vehicle_sysid) break;
       char id[16];
-      rd.text(6, id);
-      const uint8_t i = ParamStore::find(id);
+      rd.text(at + 2u, id);
+      uint8_t i = ParamStore::find(id);
+      const int16_t index = rd.i16(0);
+      if (!set && index >= 0) i = index < param_count ? static_cast<uint8_t>(index) : static_cast<uint8_t>(param_count);
       if (i >= param_count) break;  // unknown: no PARAM_VALUE (the station times out)
-      if (params_.set(i, rd.f32(0)) == SetResult::accepted) {
+      if (set && params_.set(i, rd.f32(0)) == SetResult::accepted) {
         if (i <= p_yaw_ki) apply_gains();
         if (i == p_hv_ff) mimo().set_heave_to_yaw_ff(params_[i]);
         derive();
       }
-      send_param(i);  // the value kept, new or old
+      send_param(i);  // for a PARAM_SET, the value kept, new or old
       break;
     }
     default:
@@ -345,8 +369,10 @@ inline void Vehicle::on_frame(const link::Frame& f, uint32_t now_ms) {
   }
 }
 
-inline void Vehicle::command(uint16_t cmd, float param1, float param2, uint8_t sysid, uint8_t compid, uint32_t now_ms) {
+__attribute__((always_inline)) inline void Vehicle::command(const link::PayloadReader& rd, uint8_t sysid, uint8_t compid, uint32_t now_ms) {
   const Mode before = sup_.mode();
+  const uint16_t cmd = rd.u16(28);
+  const float param1 = rd.f32(0);
   uint8_t result = link::mav_result_unsupported;
   const bool link_up = sup_.link_ok(now_ms, hb_timeout_ms());
   if (cmd == link::mav_cmd_component_arm_disarm) {
@@ -354,10 +380,16 @@ inline void Vehicle::command(uint16_t cmd, float param1, float param2, uint8_t s
     if (on && !sup_.armed()) latch_rates();
     result = sup_.arm(on, link_up);
   } else if (cmd == link::mav_cmd_do_set_mode) {
-    const float m = param2;
+    const float m = rd.f32(4);
     result = (m >= 0.0f && m < static_cast<float>(link::mode_count))
                  ? sup_.set_mode(static_cast<Mode>(static_cast<uint8_t>(m)), !depth_health_.fault(), !gyro_health_.fault())
                  : link::mav_result_denied;
+  } else if (cmd == link::mav_cmd_preflight_reboot_shutdown) {
+    // param1 = 1: reboot the autopilot; only when disarmed, as ArduPilot.
+    result = param1 != 1.0f ? link::mav_result_unsupported
+             : sup_.armed() ? link::mav_result_temporarily_rejected
+                            : link::mav_result_accepted;
+    reboot_ = result == link::mav_result_accepted;
   }
   if (sup_.mode() != before) enter_mode(before);
   link::CommandAck a;
@@ -423,11 +455,10 @@ __attribute__((noinline)) inline Thrust Vehicle::step(uint32_t now_ms) {
     depth_auto = false;
     heave = -params_[p_ascend_cmd];  // up: the vertical command is positive down
   }
-  // The loops the mode does not close run in manual, tracking the stick, so that closing them
-  // later is bumpless; the feed-forward only helps a closed yaw loop.
+  // The loops the mode does not close run in manual, tracking the stick (and the feed-forward,
+  // which acts only on a closed yaw loop), so that closing them later is bumpless.
   if (depth_auto) mimo().heave().set_automatic(); else mimo().heave().set_manual(heave);
   if (yaw_auto) mimo().yaw().set_automatic(); else mimo().yaw().set_manual(yaw);
-  mimo().set_heave_to_yaw_ff(yaw_auto ? params_[p_hv_ff] : 0.0f);
   // The yaw PI gets the heading error wrapped to [-pi, pi) as its setpoint against a zero
   // measurement (there is no derivative term to read it), so the vehicle turns the short way.
   // Loops in manual get their true error too: their integrators track the stick against it,
@@ -475,21 +506,24 @@ inline void Vehicle::send_telemetry(uint32_t now_ms) {
       case s_attitude:  // yaw and yaw rate; roll and pitch are not measured
         send_time6(link::Attitude::id, link::Attitude::crc_extra, now_ms, heading_.heading(), heading_.rate());
         break;
-      case s_position:  // z = depth (NED, positive down)
+      case s_position: {  // z = depth (NED, positive down), and the pressure it came from
         send_time6(link::LocalPositionNed::id, link::LocalPositionNed::crc_extra, now_ms, depth_, 0.0f);
         break;
+      }
       case s_flags:
         send_named(nv_flags, static_cast<float>(flags(now_ms)), now_ms);
         break;
       case s_reset:
         send_named(nv_reset, static_cast<float>(reset_cause_), now_ms);
         break;
-      case s_ctrl:
+      case s_ctrl: {
+        send_servos(now_ms);
         send_named(nv_u_heave, mimo().u_heave(), now_ms);
         send_named(nv_u_yaw, mimo().u_yaw(), now_ms);
         send_named(nv_depth_sp, depth_sp_, now_ms);
         send_named(nv_yaw_sp, yaw_sp_, now_ms);
         break;
+      }
       default:
         break;
     }

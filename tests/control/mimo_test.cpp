@@ -49,6 +49,26 @@ TEST(MimoController, FeedForwardCancelsTheKnownCoupling) {
   EXPECT_DOUBLE_EQ(m.update(10.0, 0.0, 0.0, 0.0).vertical, 500.0);  // clipped to the thruster
 }
 
+TEST(MimoController, ThrusterLimitsClipBothSignsAndPassNaNOn) {
+  MimoConfig<float> c;
+  c.heave.kp = 1000.0f;
+  c.yaw.kp = 1000.0f;  // the PI limits stay wide: only the thruster limits act
+  c.vertical_limit = 500.0f;
+  c.rear_limit = 300.0f;
+  MimoController<float> m(c);
+  ThrusterCommands<float> u = m.update(-1.0f, 0.0f, 0.7f, 0.0f);
+  EXPECT_EQ(u.vertical, -500.0f);
+  EXPECT_EQ(u.left, 300.0f);
+  EXPECT_EQ(u.right, -300.0f);
+  u = m.update(0.2f, 0.0f, -0.1f, 0.0f);  // inside the limits: untouched
+  EXPECT_FLOAT_EQ(u.vertical, 200.0f);
+  EXPECT_FLOAT_EQ(u.left, -100.0f);
+  u = m.update(0.5f, 0.0f, 0.0f, 0.0f);  // exactly at the limit
+  EXPECT_EQ(u.vertical, 500.0f);
+  u = m.update(std::nanf(""), 0.0f, 0.0f, 0.0f);  // no silent number from a NaN
+  EXPECT_TRUE(std::isnan(u.vertical));
+}
+
 TEST(Specs, SectionFiveCriteria) {
   const AxisVerdict ok = check({true, 4.4, 14.8, 9.0, INFINITY, 71.4}, heave_specs);
   EXPECT_TRUE(ok.all());

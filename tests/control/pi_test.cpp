@@ -84,5 +84,44 @@ TEST(Pi, FloatInstantiation) {
   EXPECT_FLOAT_EQ(pi.update(1.0f, 0.0f), 1.0f);
 }
 
+// The firmware's lean build is the same PI, sample for sample, through saturation, a gain
+// change and a manual spell; it takes kd as 0 and back-calculation as clamping.
+TEST(Pi, LeanBuildEqualsTheFullOneForAClampedPi) {
+  PiConfig<float> c;
+  c.kp = 400.0f;
+  c.ki = 104.0f;
+  c.ts = 0.02f;
+  c.out_min = -500.0f;
+  c.out_max = 500.0f;
+  Pi<float> full(c);
+  Pi<float, PiLean> lean(c);
+  for (int k = 0; k < 600; ++k) {
+    const float sp = k < 200 ? 2.0f : (k < 400 ? -0.5f : 0.3f);  // saturates, then not
+    const float y = 0.001f * static_cast<float>(k % 37);
+    if (k == 250) {
+      full.set_gains(300.0f, 80.0f);
+      lean.set_gains(300.0f, 80.0f);
+    }
+    if (k == 300) {
+      full.set_manual(-120.0f);
+      lean.set_manual(-120.0f);
+    }
+    if (k == 350) {
+      full.set_automatic();
+      lean.set_automatic();
+    }
+    ASSERT_EQ(lean.update(sp, y), full.update(sp, y)) << k;
+    ASSERT_EQ(lean.integrator(), full.integrator()) << k;
+    ASSERT_EQ(lean.saturated(), full.saturated()) << k;
+  }
+  PiConfig<float> d = c;
+  d.kd = 5.0f;
+  d.anti_windup = AntiWindup::back_calculation;
+  const Pi<float, PiLean> trimmed(d);
+  EXPECT_EQ(trimmed.config().kd, 0.0f);
+  EXPECT_EQ(trimmed.config().anti_windup, AntiWindup::clamping);
+  EXPECT_EQ(Pi<float>(d).config().kd, 5.0f);
+}
+
 }  // namespace
 }  // namespace microrov::control

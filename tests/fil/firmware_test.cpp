@@ -23,8 +23,9 @@ namespace {
 
 const std::string firmware = MICROROV_FIL_FIRMWARE_ELF;
 constexpr double duration_s = 60.0;
-// The firmware's link timeout (HB_TIMEOUT's default).
-constexpr double link_timeout_s = 2.5;
+// The firmware's link timeout (LINK_TMO_MS's default) and the station's heartbeat period.
+constexpr double link_timeout_s = 1.2;
+constexpr double heartbeat_period_s = 1.0;
 
 double rms_difference(const vehicle::Record& a, const vehicle::Record& b, const std::string& col) {
   const std::vector<double>& x = a.column(col);
@@ -60,17 +61,29 @@ struct Pair {
   vehicle::Record native{vehicle::telemetry_columns()};
 };
 
+// The controller `microrov reproduce` (seed 1) designs on the identified models, as a user
+// would flash it: MPRL gains (heave meets the Section 5 specs with 10 % slack on its model, yaw
+// with 1.6 %, the most any PI on the grid reaches: docs/paper-notes.md) and the heave->yaw
+// feed-forward -dc(Gc)/dc(Gy), which keeps the heave loop's work from stirring the heading.
+constexpr vehicle::PiGains tuned_heave{750.85, 188.51};
+constexpr vehicle::PiGains tuned_yaw{147.80, 46.61};
+constexpr double tuned_ff = -0.1016;
+
 Pair fly(int scenario) {
   Pair p;
   FilScenarioOptions o;
   o.elf = firmware;
   o.scenario = scenario;
+  o.heave = tuned_heave;
+  o.yaw = tuned_yaw;
+  o.heave_to_yaw_ff = tuned_ff;
   o.duration_s = duration_s;
   o.seed = 3;
   p.fil = run_fil_scenario(o);
   vehicle::ClosedLoopOptions n = vehicle::default_scenario(scenario);
   n.heave = o.heave;
   n.yaw = o.yaw;
+  n.heave_to_yaw_ff = o.heave_to_yaw_ff;
   n.duration_s = duration_s;
   vehicle::Simulator sim(vehicle::default_params(), o.seed);
   p.native = vehicle::run_closed_loop(sim, vehicle::default_params(), n);
@@ -80,9 +93,9 @@ Pair fly(int scenario) {
   return p;
 }
 
-// The firmware's step response (peak time, overshoot, settling) agrees with the native loop's
-// and meets the Section 5 specs where the native one does: with the paper's MPA gains the
-// nonlinear vehicle misses the heave settling time and the yaw overshoot natively too.
+// The firmware's step response (peak time, overshoot, settling) agrees with the native loop's,
+// and its verdicts against the Section 5 specs agree where the native value is clear of the
+// limit.
 void expect_same_performance(const control::AxisPerformance& fil, const control::AxisPerformance& native,
                              const control::AxisSpecs& s, const char* what) {
   const control::AxisVerdict vf = control::check(fil, s), vn = control::check(native, s);
@@ -117,6 +130,10 @@ TEST(FirmwareInTheLoop, ScenarioOneAgreesWithTheNativeLoop) {
   expect_same_performance(step_performance(p.fil.record, "depth_true_m", 10.0, 35.0, 0.5, 1.0),
                           step_performance(p.native, "depth_true_m", 10.0, 35.0, 0.5, 1.0), control::heave_specs,
                           "heave step 0.5 -> 1.0 m");
+  // The tuned heave loop meets all three specs on the firmware, with room.
+  const control::AxisVerdict v =
+      control::check(step_performance(p.fil.record, "depth_true_m", 10.0, 35.0, 0.5, 1.0), control::heave_specs);
+  EXPECT_TRUE(v.peak_time && v.overshoot && v.settling_time);
   EXPECT_EQ(p.fil.resets, 0);
   EXPECT_GT(p.fil.cycles.steps, 2900u);  // 50 Hz for 60 s
 }
@@ -132,6 +149,11 @@ TEST(FirmwareInTheLoop, ScenarioTwoAgreesWithTheNativeLoop) {
   expect_same_performance(step_performance(p.fil.record, "yaw_true_rad", 10.0, 30.0, 0.0, 0.5),
                           step_performance(p.native, "yaw_true_rad", 10.0, 30.0, 0.0, 0.5), control::yaw_specs,
                           "yaw step 0 -> 0.5 rad");
+  // The tuned yaw loop meets all three specs on the firmware too, at their edge: the design has
+  // 1.6 % slack, and natively 5 of seeds 1-6 settle within 5 s (seed 2 at 6.9 s).
+  const control::AxisVerdict v =
+      control::check(step_performance(p.fil.record, "yaw_true_rad", 10.0, 30.0, 0.0, 0.5), control::yaw_specs);
+  EXPECT_TRUE(v.peak_time && v.overshoot && v.settling_time);
   EXPECT_EQ(p.fil.resets, 0);
 }
 
@@ -203,8 +225,11 @@ TEST(FirmwareFailsafes, HeartbeatsStopThrustersNeutralSoonAfterTheLinkTimeout) {
   }
   std::printf("thrusters neutral %.3f s after the last heartbeat\n", neutral_at);
   ASSERT_GE(neutral_at, 0.0) << "thrusters still driven 5 s after the heartbeats stopped";
-  EXPECT_LE(neutral_at, link_timeout_s + 1.0);
-  EXPECT_GE(neutral_at, 0.9) << "the failsafe should not trip while heartbeats are due";
+  // Neutral at the first control tick past the timeout (20 ms), and within 1 s of the first
+  // heartbeat that failed to come.
+  EXPECT_LE(neutral_at, link_timeout_s + 0.03);
+  EXPECT_LE(neutral_at - heartbeat_period_s, 1.0);
+  EXPECT_GE(neutral_at, link_timeout_s - 0.01) << "the failsafe should not trip while heartbeats are due";
   link::Mode m;
   ASSERT_TRUE(s.gs.view().heartbeat && s.gs.view().heartbeat->mode(m));
   EXPECT_EQ(m, link::Mode::disarmed);
@@ -278,6 +303,57 @@ TEST(FirmwareFailsafes, RandomBytesOnTheUartNeitherResetNorBreakTheLink) {
   EXPECT_GT(s.gs.view().heartbeats, beats);
   ASSERT_TRUE(s.gs.view().heartbeat.has_value());
   EXPECT_TRUE(s.gs.view().heartbeat->armed());
+}
+
+TEST(FirmwareFailsafes, StalledLoopIsResetByTheWatchdogWhichBootsDisarmedAndSaysWhy) {
+  Session s;
+  // Armed, a reboot is refused; disarmed, it stalls the main loop (MAV_CMD_PREFLIGHT_REBOOT_-
+  // SHUTDOWN is a stall on this vehicle) and the watchdog must reset it.
+  s.gs.arm(true);
+  s.run(0.3);
+  s.gs.command(link::mav_cmd_preflight_reboot_shutdown, 1.0f);
+  s.run(0.5);
+  ASSERT_FALSE(s.gs.view().acks.empty());
+  EXPECT_EQ(s.gs.view().acks.back().result, link::mav_result_temporarily_rejected);
+  EXPECT_EQ(s.rig.emulator().resets(), 0);
+  s.gs.arm(false);
+  s.run(0.3);
+  const double asked = s.rig.emulator().seconds();
+  s.gs.command(link::mav_cmd_preflight_reboot_shutdown, 1.0f);
+  while (s.rig.emulator().resets() == 0 && s.rig.emulator().seconds() < asked + 1.0) s.run(0.005);
+  ASSERT_EQ(s.rig.emulator().resets(), 1) << "no watchdog reset within 1 s of the stall";
+  const double reset_after = s.rig.emulator().seconds() - asked;
+  std::printf("watchdog reset %.3f s after the reboot command\n", reset_after);
+  EXPECT_GE(reset_after, 0.10);  // WDTO_120MS, less the oscillator's spread
+  EXPECT_LE(reset_after, 0.20);
+  EXPECT_EQ(s.gs.view().acks.back().result, link::mav_result_accepted) << "the reply left before the stall";
+  s.run(2.0);
+  EXPECT_TRUE(s.said("reset: watchdog"));
+  EXPECT_TRUE(s.flag(1u << 5)) << "the watchdog-reset flag";
+  ASSERT_TRUE(s.gs.view().heartbeat.has_value());
+  EXPECT_FALSE(s.gs.view().heartbeat->armed()) << "a reset vehicle starts disarmed";
+  EXPECT_FLOAT_EQ(s.set("HV_KP", 405.0f), 405.0f) << "and talks again";
+}
+
+TEST(FirmwareTelemetry, ParamRequestReadAndServoOutputsMatchTheThrusterPins) {
+  Session s;
+  s.gs.view().params.clear();
+  s.gs.param_request("YAW_KP");
+  s.run(0.3);
+  ASSERT_EQ(s.gs.view().params.count("YAW_KP"), 1u);
+  EXPECT_FLOAT_EQ(s.gs.view().params.at("YAW_KP"), 270.0f);
+  s.gs.arm(true);
+  s.gs.manual(300, 200);  // down and a yaw differential
+  s.run(1.0);
+  ASSERT_TRUE(s.gs.view().servo.has_value());
+  const link::ServoOutputRaw& o = *s.gs.view().servo;
+  const vehicle::Commands& pins = s.rig.commands();  // decoded from the PWM and direction pins
+  // 1500 + the command, against the pins' 8-bit duty (500/255 and 300/255 units per count).
+  EXPECT_NEAR(o.servo_raw[0] - 1500.0, pins.vertical, 2.0);
+  EXPECT_NEAR(o.servo_raw[1] - 1500.0, pins.left, 1.2);
+  EXPECT_NEAR(o.servo_raw[2] - 1500.0, pins.right, 1.2);
+  EXPECT_GT(o.servo_raw[0], 1500) << "z = 300 (below 500) is down: a positive vertical command";
+  EXPECT_GT(o.servo_raw[1], 1500);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 namespace fw = microrov::fw;
 
@@ -61,4 +62,21 @@ TEST(Heading, WrapPi) {
   EXPECT_NEAR(fw::wrap_pi(3.5f), 3.5f - fw::two_pi_f, 1e-6f);
   EXPECT_NEAR(fw::wrap_pi(-3.5f), -3.5f + fw::two_pi_f, 1e-6f);
   EXPECT_EQ(fw::wrap_pi(1.0f), 1.0f);
+  uint32_t bits;
+  std::memcpy(&bits, &fw::pi_f, sizeof bits);
+  EXPECT_EQ(bits, fw::pi_f_bits);
+  EXPECT_EQ(fw::wrap_pi(fw::pi_f), fw::pi_f - fw::two_pi_f);  // pi is outside [-pi, pi)
+  EXPECT_EQ(fw::wrap_pi(-fw::pi_f), -fw::pi_f);              // -pi is inside
+  const float below = std::nextafter(fw::pi_f, 0.0f);
+  EXPECT_EQ(fw::wrap_pi(below), below);
+  EXPECT_EQ(fw::wrap_pi(-below), -below);
+  EXPECT_EQ(fw::wrap_pi(std::nextafter(-fw::pi_f, -4.0f)), std::nextafter(-fw::pi_f, -4.0f) + fw::two_pi_f);
+  EXPECT_EQ(fw::wrap_pi(0.0f), 0.0f);
+  EXPECT_EQ(fw::wrap_pi(-0.0f), -0.0f);
+  for (float a = -9.4f; a < 9.4f; a += 0.01f) {  // the old two-comparison form, everywhere
+    float ref = a;
+    if (ref >= fw::pi_f) ref -= fw::two_pi_f;
+    if (ref < -fw::pi_f) ref += fw::two_pi_f;
+    ASSERT_EQ(fw::wrap_pi(a), ref) << a;
+  }
 }

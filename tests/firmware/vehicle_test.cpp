@@ -31,6 +31,7 @@ struct Seen {
   std::vector<float> u_heave;
   std::vector<mlink::Attitude> attitude;
   std::vector<mlink::LocalPositionNed> position;
+  std::vector<mlink::ServoOutputRaw> servo;
 };
 
 class Rig {
@@ -94,6 +95,13 @@ class Rig {
     s.target_system = 1;
     send(s);
   }
+  void param_read(const char* id, int16_t index = -1) {
+    mlink::ParamRequestRead q;
+    mlink::set_text(q.param_id, id);
+    q.param_index = index;
+    q.target_system = 1;
+    send(q);
+  }
   void setpoint(float depth, float yaw) { send(mlink::depth_yaw_target(depth, yaw, 1, 1, now)); }
 
   // Everything the vehicle sent since the last call.
@@ -123,6 +131,7 @@ class Rig {
         }
         case mlink::Attitude::id: { mlink::Attitude m; mlink::decode(f, m); s.attitude.push_back(m); break; }
         case mlink::LocalPositionNed::id: { mlink::LocalPositionNed m; mlink::decode(f, m); s.position.push_back(m); break; }
+        case mlink::ServoOutputRaw::id: { mlink::ServoOutputRaw m; mlink::decode(f, m); s.servo.push_back(m); break; }
         default: break;
       }
       EXPECT_EQ(f.sysid(), fw::vehicle_sysid);
@@ -467,6 +476,7 @@ TEST(Vehicle, ExperimentRunsTheSeededProfileOnTheChosenAxisThenStops) {
   fw::Experiment ref;
   ref.start(fw::Profile::prbs, 100.0f, 5, 100, 99);
   for (int k = 0; k < 100; ++k) {
+    if (k % 50 == 0) r.heartbeat();  // the 2 s run outlasts LINK_TMO_MS
     const fw::Thrust u = r.tick();
     ASSERT_FLOAT_EQ(u.vertical, ref.next()) << k;
     ASSERT_EQ(u.left, 0.0f);
@@ -494,3 +504,65 @@ TEST(Vehicle, DisarmCommandStopsTheThrusters) {
   EXPECT_EQ(r.last_ack(), mlink::mav_result_accepted);
   EXPECT_TRUE(neutral(r.tick()));
 }
+
+namespace {
+
+TEST(Vehicle, ParamRequestReadByIndexOrNameAndSilenceForUnknowns) {
+  Rig r;
+  r.run(100);
+  r.seen();
+  r.param_read("YAW_KI");
+  Seen s = r.seen();
+  ASSERT_EQ(s.params.size(), 1u);
+  EXPECT_TRUE(mlink::text_equals(s.params[0].param_id, "YAW_KI"));
+  EXPECT_EQ(s.params[0].param_index, fw::p_yaw_ki);
+  EXPECT_EQ(s.params[0].param_value, r.v.params()[fw::p_yaw_ki]);
+  EXPECT_EQ(s.params[0].param_count, fw::param_count);
+  r.param_read("HV_KP", fw::p_link_tmo_ms);  // an index wins over the name
+  s = r.seen();
+  ASSERT_EQ(s.params.size(), 1u);
+  EXPECT_TRUE(mlink::text_equals(s.params[0].param_id, "LINK_TMO_MS"));
+  EXPECT_EQ(s.params[0].param_value, 1200.0f);
+  r.param_read("NO_SUCH_PARAM");
+  r.param_read("", fw::param_count);  // one past the last
+  EXPECT_TRUE(r.seen().params.empty());
+}
+
+TEST(Vehicle, ServoOutputRawIs1500PlusTheCommands) {
+  Rig r;
+  bring_up(r, Mode::depth_heading_hold);
+  r.setpoint(1.2f, 0.3f);
+  r.run(200);
+  r.seen();
+  const fw::Thrust u = r.tick();
+  r.run(200);  // the next ctrl telemetry carries this tick's or a later output: compare the last
+  const Seen s = r.seen();
+  ASSERT_FALSE(s.servo.empty());
+  const mlink::ServoOutputRaw& o = s.servo.back();
+  const fw::Thrust& now = r.v.thrust();
+  EXPECT_EQ(o.servo_raw[0], 1500 + static_cast<int>(now.vertical));
+  EXPECT_EQ(o.servo_raw[1], 1500 + static_cast<int>(now.left));
+  EXPECT_EQ(o.servo_raw[2], 1500 + static_cast<int>(now.right));
+  EXPECT_NE(o.servo_raw[0], 1500);  // the loops are working
+  EXPECT_GT(u.left, 0.0f);         // turning right to 0.3 rad
+  EXPECT_EQ(o.servo_raw[3], 0);
+  EXPECT_EQ(o.time_usec % 1000u, 0u);
+}
+
+TEST(Vehicle, RebootOnlyWhenDisarmedAndOnlyForParam1One) {
+  Rig r;
+  bring_up(r, Mode::manual);
+  r.command(mlink::mav_cmd_preflight_reboot_shutdown, 1.0f);
+  EXPECT_EQ(r.last_ack(), mlink::mav_result_temporarily_rejected);
+  EXPECT_FALSE(r.v.reboot_requested());
+  r.arm(false);
+  r.seen();
+  r.command(mlink::mav_cmd_preflight_reboot_shutdown, 2.0f);  // shutdown: not on this vehicle
+  EXPECT_EQ(r.last_ack(), mlink::mav_result_unsupported);
+  EXPECT_FALSE(r.v.reboot_requested());
+  r.command(mlink::mav_cmd_preflight_reboot_shutdown, 1.0f);
+  EXPECT_EQ(r.last_ack(), mlink::mav_result_accepted);
+  EXPECT_TRUE(r.v.reboot_requested());
+}
+
+}  // namespace

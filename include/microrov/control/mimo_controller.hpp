@@ -4,6 +4,7 @@
 #ifndef MICROROV_CONTROL_MIMO_CONTROLLER_HPP
 #define MICROROV_CONTROL_MIMO_CONTROLLER_HPP
 
+#include "microrov/control/float_ops.hpp"
 #include "microrov/control/pi.hpp"
 
 namespace microrov {
@@ -27,7 +28,8 @@ struct MimoConfig {
   T heave_to_yaw_ff = T(0);
 };
 
-template <typename T>
+// Terms: the Pi build of both loops (PiFull, or PiLean on the firmware).
+template <typename T, typename Terms = PiFull>
 class MimoController {
  public:
   explicit MimoController(const MimoConfig<T>& c) : c_(c), heave_(c.heave), yaw_(c.yaw) {}
@@ -35,38 +37,39 @@ class MimoController {
   // One control period. surge is an open-loop forward command shared by the rear pair.
   ThrusterCommands<T> update(T depth_sp, T depth, T yaw_sp, T yaw, T surge = T(0)) {
     u_heave_ = heave_.update(depth_sp, depth);
-    u_yaw_ = yaw_.update(yaw_sp, yaw);
-    // Skipped when off: a float multiply-add is ~250 cycles of the firmware's control step.
-    if (c_.heave_to_yaw_ff != T(0)) u_yaw_ += c_.heave_to_yaw_ff * u_heave_;
+    // The feed-forward goes into the yaw PI (inside its limits and anti-windup, and tracked in
+    // manual, so engaging the yaw hold with it on is bumpless). Skipped when off: a float
+    // multiply is ~150 cycles of the firmware's control step.
+    u_yaw_ = yaw_.update(yaw_sp, yaw, is_zero(c_.heave_to_yaw_ff) ? T(0) : c_.heave_to_yaw_ff * u_heave_);
     ThrusterCommands<T> out;
     out.vertical = clamp(u_heave_, c_.vertical_limit);
     // The differential part keeps priority over surge when a rear thruster saturates: the
     // heading matters more than speed.
     const T yaw_part = clamp(u_yaw_, c_.rear_limit);
-    if (surge == T(0)) {  // the usual case, and ~500 cycles less on the ATmega328P
+    if (is_zero(surge)) {  // the usual case, and ~500 cycles less on the ATmega328P
       out.left = yaw_part;
       out.right = -yaw_part;
       return out;
     }
-    const T room = c_.rear_limit - (yaw_part < T(0) ? -yaw_part : yaw_part);
+    const T room = c_.rear_limit - magnitude(yaw_part);
     const T surge_part = clamp(surge, room);
     out.left = surge_part + yaw_part;
     out.right = surge_part - yaw_part;
     return out;
   }
 
-  Pi<T>& heave() { return heave_; }
-  Pi<T>& yaw() { return yaw_; }
+  Pi<T, Terms>& heave() { return heave_; }
+  Pi<T, Terms>& yaw() { return yaw_; }
   T u_heave() const { return u_heave_; }
   T u_yaw() const { return u_yaw_; }
   void set_heave_to_yaw_ff(T k) { c_.heave_to_yaw_ff = k; }
 
  private:
-  static T clamp(T v, T limit) { return v > limit ? limit : (v < -limit ? -limit : v); }
+  static T clamp(T v, T limit) { return magnitude(v) > limit ? with_sign_of(limit, v) : v; }
 
   MimoConfig<T> c_;
-  Pi<T> heave_;
-  Pi<T> yaw_;
+  Pi<T, Terms> heave_;
+  Pi<T, Terms> yaw_;
   T u_heave_ = T(0);
   T u_yaw_ = T(0);
 };

@@ -1,8 +1,9 @@
 // Discrete PI(D) controller for a fixed sample time, shared by the firmware and the host.
 // Freestanding C++14: no STL, no heap, no exceptions; float or double by template.
 //
-//   u = kp e + I + D,  e = setpoint - measurement,  I[k+1] = I[k] + ts ki e[k]
+//   u = kp e + I + D + F,  e = setpoint - measurement,  I[k+1] = I[k] + ts ki e[k]
 //   D: derivative of the measurement (no kick on setpoint steps) through a first-order filter.
+//   F: an optional feed-forward given with each sample.
 //
 // The integrator stores the integral term itself (not the integral of e), so changing ki never
 // makes the output jump; changing kp is made bumpless by moving the integrator. Manual mode
@@ -10,6 +11,8 @@
 // and the integrator is never thrown away by a mode change.
 #ifndef MICROROV_CONTROL_PI_HPP
 #define MICROROV_CONTROL_PI_HPP
+
+#include "microrov/control/float_ops.hpp"
 
 namespace microrov {
 namespace control {
@@ -33,16 +36,31 @@ struct PiConfig {
   T tracking_gain = T(0);   // kt in 1/s for back-calculation (0: use ki / kp, or 1/ts if kp = 0)
 };
 
-template <typename T>
+// The terms a build of Pi carries. PiLean fits the ATmega328P: no derivative (kd is taken as 0)
+// and no back-calculation (clamping stands in), which is 386 bytes of its flash and 150 cycles
+// of its control step less. The host keeps PiFull.
+struct PiFull {
+  static constexpr bool derivative = true;
+  static constexpr bool back_calculation = true;
+};
+struct PiLean {
+  static constexpr bool derivative = false;
+  static constexpr bool back_calculation = false;
+};
+
+template <typename T, typename Terms = PiFull>
 class Pi {
  public:
-  explicit Pi(const PiConfig<T>& config) : c_(config) {}
+  explicit Pi(const PiConfig<T>& config) : c_(config) { derive(); }
 
-  // One sample: returns the limited output.
-  T update(T setpoint, T measurement) {
+  // One sample: returns the limited output. feedforward is added inside the limits (a known
+  // disturbance cancelled before the error shows it); in manual the integrator tracks with it,
+  // so that automatic takes over without a bump. Each comparison is made once and reused: on
+  // the ATmega328P a float compare is a library call, and this is the firmware's control step.
+  T update(T setpoint, T measurement, T feedforward = T(0)) {
     const T e = setpoint - measurement;
     T d = T(0);
-    if (c_.kd != T(0)) {
+    if (Terms::derivative && has_d_) {
       if (has_last_) d_ = (c_.derivative_tau * d_ - c_.kd * (measurement - last_y_)) / (c_.derivative_tau + c_.ts);
       d = d_;
     }
@@ -51,25 +69,29 @@ class Pi {
     last_e_ = e;
     if (manual_) {
       // Track: the integrator takes whatever makes the automatic output equal the manual one.
-      integrator_ = clamp(manual_out_) - c_.kp * e - d;
       out_ = clamp(manual_out_);
+      integrator_ = out_ - c_.kp * e - d - feedforward;
       saturated_ = out_ != manual_out_;
       return out_;
     }
-    const T unlimited = c_.kp * e + integrator_ + d;
-    out_ = clamp(unlimited);
-    saturated_ = out_ != unlimited;
+    T unlimited = c_.kp * e + integrator_;
+    if (Terms::derivative && has_d_) unlimited += d;
+    if (!is_zero(feedforward)) unlimited += feedforward;
+    const bool high = unlimited > c_.out_max;
+    const bool low = !high && unlimited < c_.out_min;
+    out_ = high ? c_.out_max : (low ? c_.out_min : unlimited);
+    saturated_ = high || low;
     switch (c_.anti_windup) {
       case AntiWindup::none:
-        integrator_ += c_.ts * c_.ki * e;
+        integrator_ += ts_ki_ * e;
         break;
       case AntiWindup::clamping: {
-        const bool pushing_out = (unlimited > c_.out_max && e > T(0)) || (unlimited < c_.out_min && e < T(0));
-        if (!pushing_out) integrator_ += c_.ts * c_.ki * e;
+        const bool pushing_out = (high && e > T(0)) || (low && e < T(0));
+        if (!pushing_out) integrator_ += ts_ki_ * e;
         break;
       }
       case AntiWindup::back_calculation:
-        integrator_ += c_.ts * (c_.ki * e + tracking_gain() * (out_ - unlimited));
+        if (Terms::back_calculation) integrator_ += c_.ts * (c_.ki * e + tracking_gain() * (out_ - unlimited));
         break;
     }
     return out_;
@@ -81,6 +103,7 @@ class Pi {
     c_.kp = kp;
     c_.ki = ki;
     c_.kd = kd;
+    derive();
   }
 
   void set_limits(T out_min, T out_max) {
@@ -119,13 +142,24 @@ class Pi {
     return T(1) / c_.ts;
   }
 
+  // ts ki is what the integrator uses ((ts ki) e, the order the sum was always taken in), and
+  // has_d_ skips the derivative's arithmetic when kd = 0.
+  void derive() {
+    if (!Terms::derivative) c_.kd = T(0);
+    if (!Terms::back_calculation && c_.anti_windup == AntiWindup::back_calculation) c_.anti_windup = AntiWindup::clamping;
+    ts_ki_ = c_.ts * c_.ki;
+    has_d_ = c_.kd != T(0);
+  }
+
   PiConfig<T> c_;
+  T ts_ki_ = T(0);
   T integrator_ = T(0);
   T d_ = T(0);
   T last_y_ = T(0);
   T last_e_ = T(0);
   T out_ = T(0);
   T manual_out_ = T(0);
+  bool has_d_ = false;
   bool has_last_ = false;
   bool manual_ = false;
   bool saturated_ = false;

@@ -19,6 +19,7 @@ struct FilScenarioOptions {
   int scenario = 1;
   vehicle::PiGains heave = vehicle::paper_heave_mpa;
   vehicle::PiGains yaw = vehicle::paper_yaw_mpa;
+  double heave_to_yaw_ff = 0.0;  // HV_FF
   double duration_s = 0.0;  // 0: the scenario's default
   std::uint64_t seed = 1;
 };

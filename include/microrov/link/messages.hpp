@@ -54,6 +54,7 @@ constexpr uint8_t mav_param_type_int32 = 6;
 constexpr uint8_t mav_param_type_uint8 = 1;
 
 constexpr uint16_t mav_cmd_do_set_mode = 176;
+constexpr uint16_t mav_cmd_preflight_reboot_shutdown = 246;
 constexpr uint16_t mav_cmd_component_arm_disarm = 400;
 constexpr uint16_t mav_cmd_set_message_interval = 511;
 constexpr uint16_t mav_cmd_request_message = 512;

@@ -1,0 +1,25 @@
+// |v|, sign transfer and a zero test by bit operations (GCC builtins, freestanding C++14): on
+// the ATmega328P every float comparison is a library call, and these sit in the control step.
+#ifndef MICROROV_CONTROL_FLOAT_OPS_HPP
+#define MICROROV_CONTROL_FLOAT_OPS_HPP
+
+namespace microrov {
+namespace control {
+
+inline float magnitude(float v) { return __builtin_fabsf(v); }
+inline double magnitude(double v) { return __builtin_fabs(v); }
+inline float with_sign_of(float m, float v) { return __builtin_copysignf(m, v); }
+inline double with_sign_of(double m, double v) { return __builtin_copysign(m, v); }
+
+// v == 0 of either sign; for float an integer test on the bits.
+inline bool is_zero(float v) {
+  __UINT32_TYPE__ b;
+  __builtin_memcpy(&b, &v, sizeof b);
+  return (b & 0x7FFFFFFFu) == 0;
+}
+inline bool is_zero(double v) { return v == 0.0; }
+
+}  // namespace control
+}  // namespace microrov
+
+#endif
