@@ -11,6 +11,7 @@ packages=(
   libsimavr-dev libelf-dev   # firmware-in-the-loop (simavr.pc needs libelf.pc)
   gnuplot-nox   # the report's figures
   chromium      # the end-to-end test renders the HTML report headless
+  clang libclang-rt-14-dev   # libFuzzer for the MAVLink decoder's fuzz test
 )
 
 missing=()

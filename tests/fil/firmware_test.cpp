@@ -356,5 +356,46 @@ TEST(FirmwareTelemetry, ParamRequestReadAndServoOutputsMatchTheThrusterPins) {
   EXPECT_GT(o.servo_raw[1], 1500);
 }
 
+// An identification experiment as the station would start it: EXP_* by PARAM_SET, then
+// DO_SET_MODE experiment. The vertical thruster plays the seeded PRBS (+-EXP_AMP), the rear pair
+// stays neutral, the vehicle returns to manual when it ends; and the experiment's control step
+// (the profile generator on top of both PIs tracking in manual) keeps within the cycle budget.
+TEST(FirmwareInTheLoop, PrbsExperimentPlaysOnTheVerticalThrusterAndEnds) {
+  Session s;
+  for (const auto& [id, v] : {std::pair{"EXP_PROFILE", 1.0f}, {"EXP_AXIS", 0.0f}, {"EXP_AMP", 120.0f},
+                              {"EXP_STEP_S", 0.2f}, {"EXP_DUR_S", 6.0f}, {"EXP_SEED", 77.0f}}) {
+    ASSERT_FLOAT_EQ(s.set(id, v), v) << id;
+  }
+  s.gs.arm(true);
+  s.run(0.3);
+  s.rig.cycles().clear();
+  s.gs.set_mode(link::Mode::experiment);
+  int up = 0, down = 0, other = 0;
+  const double start = s.rig.emulator().seconds();
+  while (s.rig.emulator().seconds() < start + 5.5) {
+    s.run(0.05);
+    if (s.rig.emulator().seconds() < start + 0.3) continue;  // the mode change reaches the vehicle
+    const vehicle::Commands& c = s.rig.commands();
+    if (std::abs(c.vertical - 120.0) < 2.0) ++up;
+    else if (std::abs(c.vertical + 120.0) < 2.0) ++down;
+    else ++other;
+    EXPECT_EQ(c.left, 0.0);
+    EXPECT_EQ(c.right, 0.0);
+  }
+  const CycleStats cycles = s.rig.cycles().stats();
+  std::printf("experiment: %d up, %d down, %d other; control step max %llu mean %.0f cycles\n", up, down, other,
+              static_cast<unsigned long long>(cycles.max), cycles.mean);
+  EXPECT_EQ(other, 0);
+  EXPECT_GT(up, 20);
+  EXPECT_GT(down, 20);
+  EXPECT_LE(cycles.max, 4000u);
+  s.run(1.5);
+  EXPECT_TRUE(s.said("experiment done"));
+  link::Mode m;
+  ASSERT_TRUE(s.gs.view().heartbeat && s.gs.view().heartbeat->mode(m));
+  EXPECT_EQ(m, link::Mode::manual);
+  EXPECT_TRUE(s.gs.view().heartbeat->armed());
+}
+
 }  // namespace
 }  // namespace microrov::fil
