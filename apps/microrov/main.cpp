@@ -12,6 +12,7 @@
 #include "identify.hpp"
 #include "reproduce.hpp"
 #include "simulate.hpp"
+#include "station.hpp"
 #include "tune.hpp"
 
 int main(int argc, char** argv) {
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   microrov::cli::add_design(app);
   microrov::cli::add_reproduce(app);
   microrov::cli::add_fil(app);
+  microrov::cli::add_station(app);
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))

@@ -20,7 +20,7 @@ enum Stream : uint8_t {  // bit order = priority
   s_position = 1 << 4,   // TLM_HZ: depth (LOCAL_POSITION_NED.z)
   s_flags = 1 << 5,      // 1 Hz: NAMED_VALUE_FLOAT "flags"
   s_reset = 1 << 6,      // once: NAMED_VALUE_FLOAT "reset" (MCUSR bits)
-  s_ctrl = 1 << 7,       // TLM_HZ: NAMED_VALUE_FLOAT u_heave, u_yaw, depth_sp, yaw_sp      // 1 Hz: NAMED_VALUE_FLOAT "flags"
+  s_ctrl = 1 << 7,       // TLM_HZ: SERVO_OUTPUT_RAW; NAMED_VALUE_FLOAT u_heave, u_yaw, depth_sp, yaw_sp
 };
 
 class TelemetryScheduler {
@@ -28,9 +28,13 @@ class TelemetryScheduler {
   static constexpr uint8_t per_tick = 3;
 
   // All zero until configure() (no start-up code for a static instance).
+  // The 1 Hz streams are put half a fast period off the fast ones, so that a heartbeat never
+  // pushes ATTITUDE or LOCAL_POSITION_NED to a later tick: the station's log keeps a uniform
+  // time step.
   void configure(uint8_t loop_hz, uint8_t tlm_hz) {
     loop_hz_ = loop_hz;
     div_ = static_cast<uint8_t>(tlm_hz >= loop_hz ? 1 : loop_hz / tlm_hz);
+    slow_ = static_cast<uint8_t>(div_ / 2);
   }
 
   // Marks the streams due at this tick.

@@ -50,6 +50,5 @@ microrov_warnings(fil_tests)
 gtest_discover_tests(fil_tests TEST_PREFIX fil. DISCOVERY_TIMEOUT 120
                      PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 
-# The firmware's budget (flash, RAM, worst control step) is bench/firmware_budget.sh. Flash and
-# RAM are gated by the firmware.Budget test; the control step (4603 cycles measured against 4000)
-# is not met yet, so its check is reported by the script, not run as a test, until it is.
+# The firmware's budget (flash, RAM, worst control step): bench/firmware_budget.sh, run by the
+# firmware.BudgetWithCycles test (firmware/CMakeLists.txt).

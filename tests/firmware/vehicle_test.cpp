@@ -566,3 +566,23 @@ TEST(Vehicle, RebootOnlyWhenDisarmedAndOnlyForParam1One) {
 }
 
 }  // namespace
+
+namespace {
+
+// A station logs a row per LOCAL_POSITION_NED: its times must keep one step, heartbeats, flags
+// and the controller values notwithstanding.
+TEST(Vehicle, PositionTelemetryKeepsAUniformStep) {
+  Rig r;
+  bring_up(r, Mode::depth_heading_hold);
+  r.seen();
+  r.run(10000);
+  const Seen s = r.seen();
+  ASSERT_GT(s.position.size(), 95u);
+  for (std::size_t i = 1; i < s.position.size(); ++i) {
+    ASSERT_EQ(s.position[i].time_boot_ms - s.position[i - 1].time_boot_ms, 100u) << i;
+  }
+  EXPECT_GE(s.heartbeats.size(), 9u);
+  EXPECT_GE(s.flags.size(), 9u);
+}
+
+}  // namespace

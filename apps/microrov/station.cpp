@@ -1,0 +1,200 @@
+#include "station.hpp"
+
+#include <fmt/core.h>
+
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <memory>
+
+#include "cli_support.hpp"
+#include "microrov/station/fil_transport.hpp"
+#include "microrov/station/mission.hpp"
+#include "microrov/station/serial_transport.hpp"
+#include "microrov/station/sim_transport.hpp"
+#include "microrov/station/station.hpp"
+#include "microrov/station/telemetry_log.hpp"
+#include "microrov/vehicle/record.hpp"
+
+namespace microrov::cli {
+
+namespace {
+
+std::atomic<bool> stop_requested{false};
+extern "C" void on_signal(int) { stop_requested = true; }
+
+struct StationArgs {
+  bool sim = false, fil = false;
+  std::string serial, elf;
+  unsigned baud = 115200;
+  std::string mission, log_dir = "logs";
+  double speed = -1.0, duration = 0.0, depth = 0.5;
+  std::uint64_t seed = 1;
+  std::vector<std::string> gains;
+  std::string save_params;
+  bool json = false, quiet = false;
+};
+
+nlohmann::json link_json(const station::LinkReport& l) {
+  return {{"frames", l.frames},           {"lost", l.lost},
+          {"crc_errors", l.crc_errors},   {"bytes_dropped", l.bytes_dropped},
+          {"sent", l.sent},               {"latency_ms", {{"mean", l.latency_mean_ms}, {"max", l.latency_max_ms}, {"samples", l.latency_samples}}},
+          {"link_losses", l.link_losses}, {"connected", l.connected}};
+}
+
+void run(const StationArgs& a) {
+  const int kinds = (a.sim ? 1 : 0) + (a.fil ? 1 : 0) + (a.serial.empty() ? 0 : 1);
+  if (kinds != 1) throw InputError("choose one of --sim, --fil or --serial DEVICE");
+  if (a.duration < 0.0) throw InputError("--duration: must be >= 0 seconds");
+  // Load everything that can be wrong before opening the link.
+  std::optional<station::Mission> mission;
+  if (!a.mission.empty()) {
+    try {
+      mission = station::load_mission(a.mission);
+    } catch (const std::runtime_error& e) {
+      throw InputError(e.what());
+    }
+  }
+  std::vector<std::pair<std::string, std::pair<double, double>>> gains;
+  for (const std::string& g : a.gains) {
+    try {
+      gains.push_back(station::load_tune_result(g));
+    } catch (const std::runtime_error& e) {
+      throw InputError(std::string("--gains: ") + e.what());
+    }
+  }
+
+  std::unique_ptr<station::Transport> t;
+  if (a.sim) {
+    station::SimTransportOptions o;
+    o.seed = a.seed;
+    o.start_depth_m = a.depth;
+    t = std::make_unique<station::SimTransport>(o);
+  } else if (a.fil) {
+    station::FilTransportOptions o;
+    o.elf = a.elf;
+    o.seed = a.seed;
+    o.start_depth_m = a.depth;
+    try {
+      t = std::make_unique<station::FilTransport>(o);
+    } catch (const std::runtime_error& e) {
+      throw InputError(std::string("--fil: ") + e.what());
+    }
+  } else {
+    try {
+      t = std::make_unique<station::SerialTransport>(a.serial, a.baud);
+    } catch (const std::runtime_error& e) {
+      throw InputError(std::string("--serial: ") + e.what());
+    }
+  }
+  station::StationOptions so;
+  // A mission or a fixed run goes as fast as the host allows; an open-ended one (an operator
+  // watching) in real time.
+  so.speed = a.speed >= 0.0 ? a.speed : (mission || a.duration > 0.0 ? 0.0 : 1.0);
+  station::Station st(*t, so);
+  station::TelemetryLog log(a.log_dir, t->truth().has_value());
+  st.set_log(&log);
+  stop_requested = false;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  auto say = [&](const std::string& s) {
+    if (!a.quiet) fmt::print(stderr, "[{:8.2f} s] {}\n", st.now(), s);
+  };
+  say(fmt::format("station on {}; logging to {}", t->describe(), log.csv_path()));
+  auto drain = [&] {
+    for (const std::string& e : st.take_events()) {
+      say(e);
+      log.event(st.now(), e);
+    }
+  };
+
+  std::string failure;
+  bool completed = !mission;
+  if (!st.run_until([&] { drain(); return st.link().connected || stop_requested; }, 10.0) || stop_requested) {
+    failure = stop_requested ? "interrupted" : "no HEARTBEAT from the vehicle within 10 s";
+  }
+  for (const auto& [axis, g] : gains) {
+    if (!failure.empty()) break;
+    const std::string p = axis == "heave" ? "HV_" : "YAW_";
+    for (const auto& [id, v] : {std::pair{p + "KP", g.first}, {p + "KI", g.second}}) {
+      if (!st.apply_param(id, static_cast<float>(v))) {
+        failure = fmt::format("--gains: {} = {} was not kept by the vehicle", id, v);
+        break;
+      }
+      say(fmt::format("{} = {} confirmed", id, v));
+    }
+  }
+  station::MissionResult mr;
+  if (failure.empty() && mission) {
+    say(fmt::format("mission '{}': {} steps", mission->name, mission->steps.size()));
+    // The mission's waits step the station; a signal ends them at the next step boundary.
+    mr = station::run_mission(st, *mission);
+    drain();
+    completed = mr.completed;
+    if (!completed) failure = mr.failure;
+    say(completed ? fmt::format("mission completed in {:.1f} s", mr.duration_s) : "mission failed: " + failure);
+  }
+  if (failure.empty() && (a.duration > 0.0 || !mission)) {
+    const double end = a.duration > 0.0 ? st.now() + a.duration : 1e300;
+    while (!stop_requested && st.now() < end) {
+      st.step();
+      drain();
+    }
+  }
+  if (failure.empty() && !a.save_params.empty()) {
+    if (!st.read_all_params()) failure = "--save-params: not every parameter came back";
+    else {
+      nlohmann::json j = nlohmann::json::object();
+      for (const auto& [id, v] : st.vehicle().params) j[id] = v;
+      vehicle::write_file_atomically(a.save_params, j.dump(2) + "\n");
+      say(fmt::format("{} parameters saved to {}", j.size(), a.save_params));
+    }
+  }
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  const station::LinkReport lr = st.link();
+  nlohmann::json meta = {{"generator", "microrov station 0.1.0"},
+                         {"transport", t->describe()},
+                         {"seed", a.seed},
+                         {"mission", a.mission},
+                         {"completed", completed && failure.empty()},
+                         {"failure", failure},
+                         {"link", link_json(lr)},
+                         {"duration_s", st.now()}};
+  log.close(meta);
+  if (a.json) {
+    std::cout << meta.dump(2) << "\n";
+  } else if (!a.quiet) {
+    fmt::print("link: {} frames received, {} lost, {} CRC errors, {} bytes dropped, {} sent; latency {:.1f} ms mean, {:.1f} ms max ({} replies); {} link losses\n",
+               lr.frames, lr.lost, lr.crc_errors, lr.bytes_dropped, lr.sent, lr.latency_mean_ms, lr.latency_max_ms,
+               lr.latency_samples, lr.link_losses);
+    fmt::print("log: {} ({} rows), {}\n", log.csv_path(), log.rows(), log.tlog_path());
+  }
+  if (!failure.empty()) throw std::runtime_error(failure);
+}
+
+}  // namespace
+
+void add_station(CLI::App& app) {
+  auto a = std::make_shared<StationArgs>();
+  CLI::App* sub = app.add_subcommand("station", "Ground station: telemetry, logs, missions and gains over MAVLink");
+  sub->add_flag("--sim", a->sim, "Talk to the native simulator (the firmware's logic on the host)");
+  sub->add_flag("--fil", a->fil, "Talk to the vehicle's firmware in the emulator");
+  sub->add_option("--elf", a->elf, "--fil: the firmware ELF (default: the one this build produced)");
+  sub->add_option("--serial", a->serial, "Talk to a vehicle on this serial port (e.g. /dev/ttyUSB0)");
+  sub->add_option("--baud", a->baud, "--serial: baud rate")->default_val(115200);
+  sub->add_option("--mission", a->mission, "Run this mission (TOML) headless; the exit code says whether it completed");
+  sub->add_option("--log", a->log_dir, "Directory for the logs (a new name each run)")->default_val("logs");
+  sub->add_option("--gains", a->gains, "Apply a `microrov tune --json` result (repeatable), confirmed by PARAM_VALUE");
+  sub->add_option("--save-params", a->save_params, "Read every parameter back at the end and save them (JSON)");
+  sub->add_option("--duration", a->duration, "Seconds to run (after the mission, if any); 0: until Ctrl-C");
+  sub->add_option("--speed", a->speed,
+                  "--sim/--fil: 1 real time, 0 as fast as possible (default: 0 with --mission or --duration, else 1)");
+  sub->add_option("--seed", a->seed, "--sim/--fil: seed of the sensor noise")->default_val(1);
+  sub->add_option("--depth", a->depth, "--sim/--fil: depth where the vehicle starts, m")->default_val(0.5);
+  sub->add_flag("--json", a->json, "Print a JSON summary (what the log's sidecar holds)");
+  sub->add_flag("--quiet", a->quiet, "No progress on stderr");
+  sub->callback([a] { run(*a); });
+}
+
+}  // namespace microrov::cli

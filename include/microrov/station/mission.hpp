@@ -1,0 +1,67 @@
+// Missions: a TOML file of steps the station runs in order, headless. Each [[step]] has an
+// `action` and, optionally, `at` (seconds from the mission's start: the step waits until then).
+//
+//   action = "arm" | "disarm"
+//   action = "mode"        mode = "manual" | "depth_hold" | "heading_hold" | "depth_heading_hold"
+//   action = "setpoint"    depth = m, yaw = rad (either or both; re-sent every second)
+//   action = "wait"        seconds = s
+//   action = "wait_until"  depth = m or yaw = rad, tolerance = (0.05), timeout = s (30)
+//   action = "param"       name = "HV_FF", value = x (confirmed by PARAM_VALUE)
+//   action = "gains"       heave = [kp, ki] or heave = "tune.json" (a `microrov tune --json`
+//                          result), yaw likewise, ff = k (each optional)
+//   action = "experiment"  profile = "multistep" | "prbs", axis = "heave" | "yaw", amplitude,
+//                          step_s, duration_s, seed: EXP_* by PARAM_SET, then the experiment
+//                          mode; the step ends when the vehicle is back in manual
+//   action = "save_params" file = "params.json" (every parameter, read back)
+//
+// A step fails when the vehicle refuses it, does not confirm it, or a wait_until times out; the
+// mission then stops there. Relative file names are taken from the mission file's directory.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "microrov/link/messages.hpp"
+
+namespace microrov::station {
+
+class Station;
+
+struct MissionStep {
+  std::string action;
+  int line = 0;  // in the mission file, for messages
+  std::optional<double> at;
+  std::optional<double> depth, yaw;
+  double seconds = 0.0, tolerance = 0.05, timeout = 30.0;
+  link::Mode mode = link::Mode::manual;
+  std::string name, file;
+  double value = 0.0;
+  std::optional<std::pair<double, double>> heave_gains, yaw_gains;
+  std::optional<double> ff;
+  int profile = 0, axis = 0;  // EXP_PROFILE, EXP_AXIS
+  double amplitude = 100.0, step_s = 1.0, duration_s = 60.0, seed = 1.0;
+};
+
+struct Mission {
+  std::string name;
+  std::string path;
+  std::vector<MissionStep> steps;
+};
+
+// Throws std::runtime_error "FILE:LINE: ..." for a malformed mission or gains file.
+Mission load_mission(const std::string& path);
+
+// The gains of a `microrov tune --json` result: (kp, ki) and the axis it names.
+std::pair<std::string, std::pair<double, double>> load_tune_result(const std::string& path);
+
+struct MissionResult {
+  bool completed = false;
+  std::size_t steps_done = 0;
+  std::string failure;  // "FILE:LINE: step 'mode': ..." when not completed
+  double duration_s = 0.0;
+};
+
+MissionResult run_mission(Station& station, const Mission& m);
+
+}  // namespace microrov::station

@@ -1,0 +1,44 @@
+// A serial port to the vehicle (a USB adapter such as /dev/ttyUSB0, or a pseudo-terminal): raw
+// 8N1 at the given baud rate, read without blocking longer than asked. A port that goes away
+// (adapter unplugged, pty closed) is reopened once a second until it returns.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "microrov/station/transport.hpp"
+
+namespace microrov::station {
+
+class SerialTransport final : public Transport {
+ public:
+  // Throws std::runtime_error naming the device when it cannot be opened or the baud rate is
+  // not one termios knows (9600 .. 921600).
+  SerialTransport(std::string device, unsigned baud);
+  ~SerialTransport() override;
+  SerialTransport(const SerialTransport&) = delete;
+  SerialTransport& operator=(const SerialTransport&) = delete;
+
+  void send(const std::uint8_t* data, std::size_t n) override;
+  std::vector<std::uint8_t> advance(double dt_s) override;
+  double now_s() const override;
+  bool real_time() const override { return true; }
+  bool open() const override { return fd_ >= 0; }
+  std::string describe() const override;
+  int reopens() const { return reopens_; }
+
+ private:
+  void open_port();  // throws on failure
+  void close_port();
+
+  std::string device_;
+  unsigned baud_;
+  int fd_ = -1;
+  int reopens_ = 0;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point next_try_{};
+};
+
+}  // namespace microrov::station

@@ -1,0 +1,41 @@
+// The native simulator speaking the vehicle's MAVLink: the firmware's own logic (fw::Vehicle,
+// compiled for the host) fed from vehicle::Simulator's sensor models at the control rate, its
+// thruster commands applied to the simulator. No emulator: the fast way to fly missions, with
+// the same messages, parameters, modes and failsafes as the firmware.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "microrov/station/transport.hpp"
+#include "microrov/vehicle/config.hpp"
+#include "microrov/vehicle/params.hpp"
+
+namespace microrov::station {
+
+struct SimTransportOptions {
+  vehicle::VehicleParams params = vehicle::default_params();
+  std::uint64_t seed = 1;
+  double start_depth_m = 0.5;  // where the vehicle floats still when the link opens
+  double start_yaw_rad = 0.0;
+};
+
+class SimTransport final : public Transport {
+ public:
+  explicit SimTransport(const SimTransportOptions& opt);
+  ~SimTransport() override;
+
+  void send(const std::uint8_t* data, std::size_t n) override;
+  std::vector<std::uint8_t> advance(double dt_s) override;
+  double now_s() const override;
+  bool real_time() const override { return false; }
+  std::string describe() const override;
+  std::optional<vehicle::Truth> truth() const override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace microrov::station

@@ -1,0 +1,60 @@
+// The station's logs, one set per run under a directory, never overwriting: STEM.csv (a row per
+// LOCAL_POSITION_NED with the columns `microrov simulate` writes, so a pool log feeds
+// `microrov identify` unchanged; the truth columns only when the vehicle is simulated), STEM.tlog
+// (every MAVLink frame either way, each after its 64-bit big-endian UNIX time in microseconds:
+// the tlog convention of MAVProxy and QGroundControl) and, when the run ends, STEM.json (what
+// ran, the link statistics and the events). The CSV is flushed after every row and the tlog at
+// least every 100 ms, so a killed station loses at most the last 100 ms.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "microrov/vehicle/plant.hpp"
+
+namespace microrov::station {
+
+struct VehicleState;
+
+class TelemetryLog {
+ public:
+  // Creates dir if needed; throws std::runtime_error naming the path when it cannot write.
+  TelemetryLog(const std::string& dir, bool with_truth, const std::string& prefix = "station");
+  ~TelemetryLog();
+  TelemetryLog(const TelemetryLog&) = delete;
+  TelemetryLog& operator=(const TelemetryLog&) = delete;
+
+  // A CSV row from the latest telemetry (skipped until every measured column has a value). A
+  // vehicle clock that goes back (a reboot) starts a new set of files.
+  void sample(const VehicleState& v, const std::optional<vehicle::Truth>& truth);
+  void raw(const std::uint8_t* frame, std::size_t n);  // one MAVLink frame, sent or received
+  void event(double t, const std::string& what);
+  // Writes STEM.json (atomically) with this metadata plus the files and events; closes.
+  void close(const nlohmann::json& metadata);
+
+  const std::string& csv_path() const { return csv_path_; }
+  const std::string& tlog_path() const { return tlog_path_; }
+  std::size_t rows() const { return rows_; }
+  const std::vector<std::string>& files() const { return files_; }
+
+ private:
+  void open_set();
+  void flush_tlog();
+
+  std::string dir_, prefix_, csv_path_, tlog_path_, stem_;
+  bool with_truth_;
+  std::FILE* csv_ = nullptr;
+  std::FILE* tlog_ = nullptr;
+  std::size_t rows_ = 0;
+  double last_t_ = -1.0;
+  double last_tlog_flush_ = 0.0;
+  std::vector<std::string> files_;
+  nlohmann::json events_ = nlohmann::json::array();
+};
+
+}  // namespace microrov::station

@@ -1,0 +1,289 @@
+#include "microrov/station/mission.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <stdexcept>
+#include <toml++/toml.h>
+
+#include "microrov/station/station.hpp"
+#include "microrov/vehicle/record.hpp"
+
+namespace microrov::station {
+
+namespace {
+
+struct Where {
+  std::string path;
+  int line;
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::runtime_error(fmt::format("{}:{}: {}", path, line, what));
+  }
+};
+
+int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
+
+std::optional<double> number(const toml::table& t, const char* key, const Where& w) {
+  const toml::node* n = t.get(key);
+  if (!n) return std::nullopt;
+  const std::optional<double> v = n->value<double>();
+  if (!v || !std::isfinite(*v)) Where{w.path, line_of(*n)}.fail(fmt::format("'{}' must be a finite number", key));
+  return v;
+}
+
+std::string text(const toml::table& t, const char* key, const Where& w, bool required) {
+  const toml::node* n = t.get(key);
+  if (!n) {
+    if (required) w.fail(fmt::format("'{}' is required", key));
+    return {};
+  }
+  const std::optional<std::string> v = n->value<std::string>();
+  if (!v) Where{w.path, line_of(*n)}.fail(fmt::format("'{}' must be a string", key));
+  return *v;
+}
+
+std::string resolve(const std::string& file, const std::string& mission_path) {
+  const std::filesystem::path p(file);
+  if (p.is_absolute()) return file;
+  return (std::filesystem::path(mission_path).parent_path() / p).string();
+}
+
+// [kp, ki] inline or a tune result's file name.
+std::pair<double, double> gains(const toml::table& t, const char* key, const Where& w, const std::string& mission_path) {
+  const toml::node& n = *t.get(key);
+  const Where at{w.path, line_of(n)};
+  if (const toml::array* a = n.as_array()) {
+    if (a->size() != 2) at.fail(fmt::format("'{}' must be [kp, ki]", key));
+    const std::optional<double> kp = (*a)[0].value<double>(), ki = (*a)[1].value<double>();
+    if (!kp || !ki || !std::isfinite(*kp) || !std::isfinite(*ki)) at.fail(fmt::format("'{}' must be two numbers [kp, ki]", key));
+    return {*kp, *ki};
+  }
+  if (const std::optional<std::string> f = n.value<std::string>()) {
+    const auto [axis, g] = load_tune_result(resolve(*f, mission_path));
+    if (axis != key) at.fail(fmt::format("'{}': {} tunes the {} loop", key, *f, axis));
+    return g;
+  }
+  at.fail(fmt::format("'{}' must be [kp, ki] or a `microrov tune --json` file", key));
+}
+
+const std::map<std::string, std::set<std::string>>& allowed_keys() {
+  static const std::map<std::string, std::set<std::string>> k = {
+      {"arm", {}},
+      {"disarm", {}},
+      {"mode", {"mode"}},
+      {"setpoint", {"depth", "yaw"}},
+      {"wait", {"seconds"}},
+      {"wait_until", {"depth", "yaw", "tolerance", "timeout"}},
+      {"param", {"name", "value"}},
+      {"gains", {"heave", "yaw", "ff"}},
+      {"experiment", {"profile", "axis", "amplitude", "step_s", "duration_s", "seed"}},
+      {"save_params", {"file"}},
+  };
+  return k;
+}
+
+MissionStep parse_step(const toml::table& t, const Where& w, const std::string& mission_path) {
+  MissionStep s;
+  s.line = w.line;
+  s.action = text(t, "action", w, true);
+  const auto kinds = allowed_keys();
+  const auto it = kinds.find(s.action);
+  if (it == kinds.end()) {
+    std::string names;
+    for (const auto& [k, v] : kinds) names += (names.empty() ? "" : ", ") + k;
+    w.fail(fmt::format("unknown action '{}' (one of: {})", s.action, names));
+  }
+  for (const auto& [key, node] : t) {
+    const std::string k(key.str());
+    if (k != "action" && k != "at" && !it->second.count(k))
+      Where{w.path, line_of(node)}.fail(fmt::format("'{}' is not a key of action '{}'", k, s.action));
+  }
+  s.at = number(t, "at", w);
+  if (s.at && *s.at < 0.0) w.fail("'at' must be >= 0 s");
+  const std::string& a = s.action;
+  if (a == "mode") {
+    static const std::map<std::string, link::Mode> modes = {{"manual", link::Mode::manual},
+                                                            {"depth_hold", link::Mode::depth_hold},
+                                                            {"heading_hold", link::Mode::heading_hold},
+                                                            {"depth_heading_hold", link::Mode::depth_heading_hold}};
+    const std::string m = text(t, "mode", w, true);
+    const auto mi = modes.find(m);
+    if (mi == modes.end()) w.fail(fmt::format("mode '{}' is not one of manual, depth_hold, heading_hold, depth_heading_hold", m));
+    s.mode = mi->second;
+  } else if (a == "setpoint" || a == "wait_until") {
+    s.depth = number(t, "depth", w);
+    s.yaw = number(t, "yaw", w);
+    if (!s.depth && !s.yaw) w.fail(fmt::format("'{}' needs depth or yaw", a));
+    if (a == "wait_until" && s.depth && s.yaw) w.fail("'wait_until' takes depth or yaw, not both");
+    if (s.depth && (*s.depth < 0.0 || *s.depth > 30.0)) w.fail("depth must be within 0 .. 30 m");
+    if (a == "wait_until") {
+      s.tolerance = number(t, "tolerance", w).value_or(0.05);
+      s.timeout = number(t, "timeout", w).value_or(30.0);
+      if (!(s.tolerance > 0.0) || !(s.timeout > 0.0)) w.fail("tolerance and timeout must be > 0");
+    }
+  } else if (a == "wait") {
+    const std::optional<double> sec = number(t, "seconds", w);
+    if (!sec || *sec < 0.0) w.fail("'wait' needs seconds >= 0");
+    s.seconds = *sec;
+  } else if (a == "param") {
+    s.name = text(t, "name", w, true);
+    if (s.name.empty() || s.name.size() > 16) w.fail("'name' must be 1 to 16 characters");
+    const std::optional<double> v = number(t, "value", w);
+    if (!v) w.fail("'param' needs a value");
+    s.value = *v;
+  } else if (a == "gains") {
+    if (t.get("heave")) s.heave_gains = gains(t, "heave", w, mission_path);
+    if (t.get("yaw")) s.yaw_gains = gains(t, "yaw", w, mission_path);
+    s.ff = number(t, "ff", w);
+    if (!s.heave_gains && !s.yaw_gains && !s.ff) w.fail("'gains' needs heave, yaw or ff");
+  } else if (a == "experiment") {
+    const std::string profile = text(t, "profile", w, false), axis = text(t, "axis", w, false);
+    if (!profile.empty() && profile != "multistep" && profile != "prbs") w.fail("profile must be multistep or prbs");
+    if (!axis.empty() && axis != "heave" && axis != "yaw") w.fail("axis must be heave or yaw");
+    s.profile = profile == "prbs" ? 1 : 0;
+    s.axis = axis == "yaw" ? 1 : 0;
+    s.amplitude = number(t, "amplitude", w).value_or(s.amplitude);
+    s.step_s = number(t, "step_s", w).value_or(s.step_s);
+    s.duration_s = number(t, "duration_s", w).value_or(s.duration_s);
+    s.seed = number(t, "seed", w).value_or(s.seed);
+    if (!(s.duration_s > 0.0)) w.fail("duration_s must be > 0");
+  } else if (a == "save_params") {
+    s.file = resolve(text(t, "file", w, true), mission_path);
+  }
+  return s;
+}
+
+}  // namespace
+
+std::pair<std::string, std::pair<double, double>> load_tune_result(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open for reading");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::runtime_error(path + ": not JSON: " + e.what());
+  }
+  try {
+    const std::string axis = j.at("settings").at("axis").get<std::string>();
+    const double kp = j.at("best").at("kp").get<double>(), ki = j.at("best").at("ki").get<double>();
+    if (axis != "heave" && axis != "yaw") throw std::runtime_error("settings.axis must be heave or yaw");
+    return {axis, {kp, ki}};
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path + ": not a `microrov tune --json` result (best.kp, best.ki, settings.axis): " + e.what());
+  }
+}
+
+Mission load_mission(const std::string& path) {
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw std::runtime_error(fmt::format("{}:{}: {}", path, e.source().begin.line, e.description()));
+  }
+  Mission m;
+  m.path = path;
+  m.name = root["name"].value_or(std::filesystem::path(path).stem().string());
+  for (const auto& [key, node] : root) {
+    const std::string k(key.str());
+    if (k != "name" && k != "step") Where{path, line_of(node)}.fail(fmt::format("unknown key '{}' (a mission has name and [[step]])", k));
+  }
+  const toml::array* steps = root["step"].as_array();
+  if (!steps || steps->empty()) throw std::runtime_error(path + ": no [[step]] in the mission");
+  double last_at = 0.0;
+  for (const toml::node& n : *steps) {
+    const toml::table* t = n.as_table();
+    const Where w{path, line_of(n)};
+    if (!t) w.fail("a step must be a table ([[step]])");
+    MissionStep s = parse_step(*t, w, path);
+    if (s.at) {
+      if (*s.at < last_at) w.fail(fmt::format("'at' = {} s comes before an earlier step's {} s", *s.at, last_at));
+      last_at = *s.at;
+    }
+    m.steps.push_back(std::move(s));
+  }
+  return m;
+}
+
+MissionResult run_mission(Station& st, const Mission& m) {
+  MissionResult r;
+  const double t0 = st.now();
+  std::optional<float> depth_sp, yaw_sp;
+  double next_resend = 0.0;
+  // Steps the station, re-sending the setpoint every second.
+  auto run_until = [&](const std::function<bool()>& done, double timeout) {
+    return st.run_until([&] {
+      if ((depth_sp || yaw_sp) && st.now() >= next_resend) {
+        st.setpoint(depth_sp.value_or(std::nanf("")), yaw_sp.value_or(std::nanf("")));
+        next_resend = st.now() + 1.0;
+      }
+      return done();
+    }, timeout);
+  };
+  for (const MissionStep& s : m.steps) {
+    const std::string where = fmt::format("{}:{}: step '{}'", m.path, s.line, s.action);
+    auto fail = [&](const std::string& why) {
+      r.failure = where + ": " + why;
+      r.duration_s = st.now() - t0;
+      return r;
+    };
+    if (s.at) run_until([&] { return st.now() - t0 >= *s.at; }, *s.at + 1.0);
+    const std::string& a = s.action;
+    if (a == "arm" || a == "disarm") {
+      if (!st.arm(a == "arm")) return fail("refused or not acknowledged (is the link up?)");
+      if (!run_until([&] { return st.vehicle().armed() == (a == "arm"); }, 2.5)) return fail("the heartbeat does not show it");
+    } else if (a == "mode") {
+      if (!st.set_mode(s.mode)) return fail("refused or not shown by the heartbeat");
+    } else if (a == "setpoint") {
+      if (s.depth) depth_sp = static_cast<float>(*s.depth);
+      if (s.yaw) yaw_sp = static_cast<float>(*s.yaw);
+      next_resend = st.now();  // now
+      run_until([] { return true; }, 0.0);
+    } else if (a == "wait") {
+      const double end = st.now() + s.seconds;
+      run_until([&] { return st.now() >= end; }, s.seconds + 1.0);
+    } else if (a == "wait_until") {
+      auto near = [&] {
+        const VehicleState& v = st.vehicle();
+        if (s.depth) return v.position && std::abs(static_cast<double>(v.position->z) - *s.depth) <= s.tolerance;
+        return v.attitude && std::abs(static_cast<double>(v.attitude->yaw) - *s.yaw) <= s.tolerance;
+      };
+      if (!run_until(near, s.timeout)) return fail(fmt::format("not within {} of the target after {} s", s.tolerance, s.timeout));
+    } else if (a == "param") {
+      if (!st.apply_param(s.name, static_cast<float>(s.value))) return fail(fmt::format("{} = {} not kept by the vehicle", s.name, s.value));
+    } else if (a == "gains") {
+      std::vector<std::pair<std::string, double>> set;
+      if (s.heave_gains) set.insert(set.end(), {{"HV_KP", s.heave_gains->first}, {"HV_KI", s.heave_gains->second}});
+      if (s.yaw_gains) set.insert(set.end(), {{"YAW_KP", s.yaw_gains->first}, {"YAW_KI", s.yaw_gains->second}});
+      if (s.ff) set.emplace_back("HV_FF", *s.ff);
+      for (const auto& [id, v] : set)
+        if (!st.apply_param(id, static_cast<float>(v))) return fail(fmt::format("{} = {} not kept by the vehicle", id, v));
+    } else if (a == "experiment") {
+      const std::pair<const char*, double> set[] = {{"EXP_PROFILE", s.profile}, {"EXP_AXIS", s.axis},
+                                                    {"EXP_AMP", s.amplitude},  {"EXP_STEP_S", s.step_s},
+                                                    {"EXP_DUR_S", s.duration_s}, {"EXP_SEED", s.seed}};
+      for (const auto& [id, v] : set)
+        if (!st.apply_param(id, static_cast<float>(v))) return fail(fmt::format("{} = {} not kept by the vehicle", id, v));
+      if (!st.set_mode(link::Mode::experiment)) return fail("the vehicle did not enter the experiment mode (armed?)");
+      if (!run_until([&] { return st.vehicle().mode() != link::Mode::experiment; }, s.duration_s + 5.0))
+        return fail("the experiment did not end in time");
+      if (st.vehicle().mode() != link::Mode::manual) return fail("the experiment ended in another mode than manual");
+    } else if (a == "save_params") {
+      if (!st.read_all_params()) return fail("not every parameter came back");
+      nlohmann::json j = nlohmann::json::object();
+      for (const auto& [id, v] : st.vehicle().params) j[id] = v;
+      vehicle::write_file_atomically(s.file, j.dump(2) + "\n");
+    }
+    ++r.steps_done;
+  }
+  r.completed = true;
+  r.duration_s = st.now() - t0;
+  return r;
+}
+
+}  // namespace microrov::station

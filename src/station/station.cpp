@@ -1,0 +1,276 @@
+#include "microrov/station/station.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "microrov/station/telemetry_log.hpp"
+
+namespace microrov::station {
+
+namespace {
+constexpr std::uint8_t vehicle_sysid = 1, vehicle_compid = 1;
+constexpr std::uint8_t mav_type_gcs = 6, mav_autopilot_invalid = 8;
+
+template <std::size_t N>
+std::string text_of(const char (&s)[N]) {
+  char buf[N + 1];
+  const std::size_t n = link::copy_text(buf, sizeof buf, s);
+  return std::string(buf, n);
+}
+
+bool same_float(float a, float b) { return a == b || std::abs(a - b) <= 1e-6f * std::max(1.0f, std::abs(b)); }
+}  // namespace
+
+std::optional<link::Mode> VehicleState::mode() const {
+  link::Mode m;
+  if (heartbeat && heartbeat->mode(m)) return m;
+  return std::nullopt;
+}
+
+Station::Station(Transport& t, StationOptions opt) : t_(t), opt_(opt), sender_(opt.sysid, opt.compid) {}
+
+Station::~Station() = default;
+
+template <typename Msg>
+void Station::send(const Msg& m) {
+  if (now() < silent_until_) return;
+  std::uint8_t buf[link::frame_capacity<Msg>()];
+  const std::uint16_t n = sender_.encode(buf, m);
+  t_.send(buf, n);
+  ++sent_;
+  if (log_) log_->raw(buf, n);
+  if (forward_) forward_(buf, n);
+}
+
+void Station::send_raw(const std::uint8_t* data, std::size_t n) {
+  if (now() < silent_until_) return;
+  t_.send(data, n);
+  if (log_) log_->raw(data, n);
+}
+
+void Station::step() {
+  if (now() >= next_heartbeat_ && now() >= silent_until_) {
+    link::Heartbeat h;
+    h.type = mav_type_gcs;
+    h.autopilot = mav_autopilot_invalid;
+    h.system_status = link::mav_state_active;
+    send(h);
+    next_heartbeat_ = now() + opt_.heartbeat_period_s;
+  }
+  const std::vector<std::uint8_t> bytes = t_.advance(opt_.step_s);
+  if (!bytes.empty()) {
+    if (forward_) forward_(bytes.data(), bytes.size());
+    decoder_.push(bytes.data(), bytes.size(), [this](const link::Frame& f) { on_frame(f); });
+  }
+  const bool up = now() - last_vehicle_heartbeat_ <= opt_.link_timeout_s;
+  if (connected_ && !up) {
+    ++link_losses_;
+    events_.push_back("link lost");
+  } else if (!connected_ && up) {
+    events_.push_back(link_losses_ > 0 ? "link back" : "link up");
+  }
+  connected_ = up;
+  pace();
+}
+
+void Station::pace() {
+  if (t_.real_time() || opt_.speed <= 0.0) return;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  if (pace_wall0_ < 0.0) {
+    pace_wall0_ = wall;
+    pace_link0_ = now();
+    return;
+  }
+  const double ahead = (now() - pace_link0_) / opt_.speed - (wall - pace_wall0_);
+  if (ahead > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(ahead));
+}
+
+void Station::on_frame(const link::Frame& f) {
+  if (f.sysid() == opt_.sysid) return;  // our own frames echoed
+  stats_.record(f);
+  if (log_) log_->raw(f.data, f.size);
+  if (f.sysid() != vehicle_sysid) return;
+  link::Heartbeat hb;
+  link::Attitude att;
+  link::LocalPositionNed pos;
+  link::ServoOutputRaw servo;
+  link::NamedValueFloat nv;
+  link::ParamValue pv;
+  link::CommandAck ack;
+  link::Statustext st;
+  if (link::decode(f, hb)) {
+    v_.heartbeat = hb;
+    last_vehicle_heartbeat_ = now();
+  } else if (link::decode(f, att)) {
+    v_.attitude = att;
+  } else if (link::decode(f, pos)) {
+    v_.position = pos;
+    if (log_) log_->sample(v_, t_.truth());
+  } else if (link::decode(f, servo)) {
+    v_.servo = servo;
+  } else if (link::decode(f, nv)) {
+    v_.named[text_of(nv.name)] = nv.value;
+  } else if (link::decode(f, pv)) {
+    const std::string id = text_of(pv.param_id);
+    v_.params[id] = pv.param_value;
+    v_.param_count = pv.param_count;
+    note_reply("param " + id);
+  } else if (link::decode(f, ack)) {
+    note_reply("cmd " + std::to_string(ack.command));
+    last_ack_[ack.command] = ack.result;
+  } else if (link::decode(f, st)) {
+    const std::string text = text_of(st.text);
+    v_.statustext.push_back(text);
+    events_.push_back("vehicle: " + text);
+    if (log_) log_->event(now(), "vehicle: " + text);
+  }
+}
+
+void Station::note_request(const std::string& key) { pending_[key] = now(); }
+
+void Station::note_reply(const std::string& key) {
+  const auto it = pending_.find(key);
+  if (it == pending_.end()) return;
+  const double ms = (now() - it->second) * 1000.0;
+  latency_sum_ms_ += ms;
+  latency_max_ms_ = std::max(latency_max_ms_, ms);
+  ++latency_n_;
+  pending_.erase(it);
+}
+
+void Station::run_for(double seconds) {
+  const double end = now() + seconds;
+  while (now() < end) step();
+}
+
+bool Station::run_until(const std::function<bool()>& done, double timeout_s) {
+  const double end = now() + timeout_s;
+  while (!done()) {
+    if (now() >= end) return false;
+    step();
+  }
+  return true;
+}
+
+void Station::command(std::uint16_t cmd, float p1, float p2, float p3, float p4) {
+  link::CommandLong c;
+  c.command = cmd;
+  c.param[0] = p1;
+  c.param[1] = p2;
+  c.param[2] = p3;
+  c.param[3] = p4;
+  c.target_system = vehicle_sysid;
+  c.target_component = vehicle_compid;
+  note_request("cmd " + std::to_string(cmd));
+  send(c);
+}
+
+void Station::setpoint(float depth_m, float yaw_rad) {
+  send(link::depth_yaw_target(depth_m, yaw_rad, vehicle_sysid, vehicle_compid,
+                              static_cast<std::uint32_t>(std::llround(now() * 1000.0))));
+}
+
+void Station::param_set(const std::string& id, float value) {
+  link::ParamSet p;
+  p.param_value = value;
+  p.target_system = vehicle_sysid;
+  p.target_component = vehicle_compid;
+  p.param_type = link::mav_param_type_real32;
+  link::set_text(p.param_id, id.c_str());
+  note_request("param " + id);
+  send(p);
+}
+
+void Station::param_request(const std::string& id) {
+  link::ParamRequestRead r;
+  r.target_system = vehicle_sysid;
+  r.target_component = vehicle_compid;
+  link::set_text(r.param_id, id.c_str());
+  note_request("param " + id);
+  send(r);
+}
+
+void Station::param_request_list() {
+  link::ParamRequestList r;
+  r.target_system = vehicle_sysid;
+  r.target_component = vehicle_compid;
+  send(r);
+}
+
+std::optional<std::uint8_t> Station::command_ack(std::uint16_t cmd, float p1, float p2, float p3, float p4) {
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    last_ack_.erase(cmd);
+    command(cmd, p1, p2, p3, p4);
+    if (run_until([&] { return last_ack_.count(cmd) != 0; }, 1.0)) return last_ack_.at(cmd);
+  }
+  return std::nullopt;
+}
+
+bool Station::set_mode(link::Mode m) {
+  if (command_ack(link::mav_cmd_do_set_mode, 1.0f, static_cast<float>(m)) != link::mav_result_accepted) return false;
+  // The mode shows in the vehicle's next HEARTBEAT (1 Hz).
+  return run_until([&] { return v_.mode() == m; }, 2.5);
+}
+
+bool Station::apply_param(const std::string& id, float value) {
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    v_.params.erase(id);
+    param_set(id, value);
+    if (run_until([&] { return v_.params.count(id) != 0; }, 1.0)) return same_float(v_.params.at(id), value);
+  }
+  return false;
+}
+
+bool Station::read_all_params(double timeout_s) {
+  const double end = now() + timeout_s;
+  v_.params.clear();
+  v_.param_count = 0;
+  param_request_list();
+  auto all = [&] { return v_.param_count > 0 && v_.params.size() >= v_.param_count; };
+  // The vehicle sends one per control tick; wait while they keep coming.
+  std::size_t had = 0;
+  double last_progress = now();
+  run_until([&] {
+    if (v_.params.size() != had) {
+      had = v_.params.size();
+      last_progress = now();
+    }
+    return all() || now() - last_progress > 1.0;
+  }, timeout_s);
+  while (!all() && now() < end && v_.param_count > 0) {
+    // Ask by index for what is missing (PARAM_REQUEST_READ with the index, id empty).
+    link::ParamRequestRead r;
+    r.target_system = vehicle_sysid;
+    r.target_component = vehicle_compid;
+    for (std::uint16_t i = 0; i < v_.param_count && v_.params.size() < v_.param_count; ++i) {
+      r.param_index = static_cast<std::int16_t>(i);
+      send(r);
+    }
+    run_for(0.5);
+  }
+  return all();
+}
+
+LinkReport Station::link() const {
+  LinkReport r;
+  r.frames = stats_.received();
+  r.lost = stats_.lost();
+  r.crc_errors = decoder_.stats().crc_errors;
+  r.bytes_dropped = decoder_.stats().bytes_dropped;
+  r.sent = sent_;
+  r.latency_samples = latency_n_;
+  r.latency_mean_ms = latency_n_ ? latency_sum_ms_ / static_cast<double>(latency_n_) : 0.0;
+  r.latency_max_ms = latency_max_ms_;
+  r.link_losses = link_losses_;
+  r.connected = connected_;
+  return r;
+}
+
+std::vector<std::string> Station::take_events() {
+  std::vector<std::string> e;
+  e.swap(events_);
+  return e;
+}
+
+}  // namespace microrov::station
