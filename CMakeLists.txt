@@ -42,7 +42,7 @@ add_subdirectory(src/report)
 add_subdirectory(apps/microrov)
 add_subdirectory(firmware)
 add_subdirectory(fil)
-add_subdirectory(src/station)
+add_subdirectory(station)
 
 if(MICROROV_BUILD_TESTS)
   enable_testing()

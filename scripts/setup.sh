@@ -12,6 +12,7 @@ packages=(
   gnuplot-nox   # the report's figures
   chromium      # the end-to-end test renders the HTML report headless
   clang libclang-rt-14-dev   # libFuzzer for the MAVLink decoder's fuzz test
+  libcpp-httplib-dev nodejs npm   # the station's dashboard (uPlot from npm) and the MAVLink interop test
 )
 
 missing=()

@@ -25,7 +25,7 @@ extern "C" void on_signal(int) { stop_requested = true; }
 
 struct StationArgs {
   bool sim = false, fil = false;
-  std::string serial, elf;
+  std::string port, elf;
   unsigned baud = 115200;
   std::string mission, log_dir = "logs";
   double speed = -1.0, duration = 0.0, depth = 0.5;
@@ -43,8 +43,8 @@ nlohmann::json link_json(const station::LinkReport& l) {
 }
 
 void run(const StationArgs& a) {
-  const int kinds = (a.sim ? 1 : 0) + (a.fil ? 1 : 0) + (a.serial.empty() ? 0 : 1);
-  if (kinds != 1) throw InputError("choose one of --sim, --fil or --serial DEVICE");
+  const int kinds = (a.sim ? 1 : 0) + (a.fil ? 1 : 0) + (a.port.empty() ? 0 : 1);
+  if (kinds != 1) throw InputError("choose one of --port DEVICE, --sim or --fil");
   if (a.duration < 0.0) throw InputError("--duration: must be >= 0 seconds");
   // Load everything that can be wrong before opening the link.
   std::optional<station::Mission> mission;
@@ -82,9 +82,9 @@ void run(const StationArgs& a) {
     }
   } else {
     try {
-      t = std::make_unique<station::SerialTransport>(a.serial, a.baud);
+      t = std::make_unique<station::SerialTransport>(a.port, a.baud);
     } catch (const std::runtime_error& e) {
-      throw InputError(std::string("--serial: ") + e.what());
+      throw InputError(std::string("--port: ") + e.what());
     }
   }
   station::StationOptions so;
@@ -181,8 +181,8 @@ void add_station(CLI::App& app) {
   sub->add_flag("--sim", a->sim, "Talk to the native simulator (the firmware's logic on the host)");
   sub->add_flag("--fil", a->fil, "Talk to the vehicle's firmware in the emulator");
   sub->add_option("--elf", a->elf, "--fil: the firmware ELF (default: the one this build produced)");
-  sub->add_option("--serial", a->serial, "Talk to a vehicle on this serial port (e.g. /dev/ttyUSB0)");
-  sub->add_option("--baud", a->baud, "--serial: baud rate")->default_val(115200);
+  sub->add_option("--port", a->port, "Talk to a vehicle on this serial port (e.g. /dev/ttyUSB0, or a pseudo-terminal)");
+  sub->add_option("--baud", a->baud, "--port: baud rate")->default_val(115200);
   sub->add_option("--mission", a->mission, "Run this mission (TOML) headless; the exit code says whether it completed");
   sub->add_option("--log", a->log_dir, "Directory for the logs (a new name each run)")->default_val("logs");
   sub->add_option("--gains", a->gains, "Apply a `microrov tune --json` result (repeatable), confirmed by PARAM_VALUE");

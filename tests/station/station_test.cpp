@@ -1,0 +1,321 @@
+// The ground station against the native simulator (the firmware's logic on the host), the
+// emulated firmware and a pseudo-terminal: missions, logs, parameters, link loss.
+#include "microrov/station/station.hpp"
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <pty.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "microrov/station/fil_transport.hpp"
+#include "microrov/station/mission.hpp"
+#include "microrov/station/serial_transport.hpp"
+#include "microrov/station/sim_transport.hpp"
+#include "microrov/station/telemetry_log.hpp"
+#include "microrov/sysid/id_data.hpp"
+
+namespace microrov::station {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh directory per test.
+std::string temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("microrov-station-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d.string();
+}
+
+std::string write_mission(const std::string& dir, const std::string& text) {
+  const std::string path = dir + "/mission.toml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char* scenario_one = R"(name = "Scenario I, short"
+[[step]]
+action = "gains"
+heave = [750.85, 188.51]
+yaw = [147.80, 46.61]
+ff = -0.1016
+[[step]]
+action = "setpoint"
+depth = 0.5
+yaw = 0.0
+[[step]]
+action = "arm"
+[[step]]
+action = "mode"
+mode = "depth_heading_hold"
+[[step]]
+action = "setpoint"
+at = 10.0
+depth = 1.0
+[[step]]
+action = "wait_until"
+at = 25.0
+depth = 1.0
+tolerance = 0.05
+timeout = 5.0
+[[step]]
+action = "disarm"
+)";
+
+TEST(StationSim, ScenarioOneMissionCompletesAndTheLogFeedsIdentification) {
+  const std::string dir = temp_dir("sim1");
+  const Mission m = load_mission(write_mission(dir, scenario_one));
+  SimTransport t({});
+  Station st(t);
+  TelemetryLog log(dir + "/log", true);
+  st.set_log(&log);
+  ASSERT_TRUE(st.run_until([&] { return st.link().connected; }, 5.0));
+  const MissionResult r = run_mission(st, m);
+  ASSERT_TRUE(r.completed) << r.failure;
+  EXPECT_EQ(r.steps_done, m.steps.size());
+  EXPECT_NEAR(r.duration_s, 25.0, 2.0);
+  // The wait_until step saw the vehicle within 5 cm of 1.0 m; it ends disarmed.
+  EXPECT_FALSE(st.vehicle().armed());
+  // The gains the mission applied, read back from the vehicle.
+  ASSERT_TRUE(st.read_all_params());
+  EXPECT_EQ(st.vehicle().params.size(), st.vehicle().param_count);
+  EXPECT_FLOAT_EQ(st.vehicle().params.at("HV_KP"), 750.85f);
+  EXPECT_FLOAT_EQ(st.vehicle().params.at("YAW_KI"), 46.61f);
+  EXPECT_FLOAT_EQ(st.vehicle().params.at("HV_FF"), -0.1016f);
+  const LinkReport l = st.link();
+  EXPECT_EQ(l.crc_errors, 0u);
+  EXPECT_EQ(l.lost, 0u);
+  EXPECT_GT(l.latency_samples, 5u);
+  log.close({{"test", true}});
+  // A row per LOCAL_POSITION_NED at 10 Hz, uniform in time: identify reads it unchanged.
+  EXPECT_GT(log.rows(), 240u);
+  const sysid::IdData d = sysid::read_csv(log.csv_path(), {"u_heave"}, "depth_m");
+  EXPECT_NEAR(d.ts, 0.1, 1e-9);
+  EXPECT_EQ(d.y.size(), log.rows());
+  const sysid::IdData truth = sysid::read_csv(log.csv_path(), {"u_heave"}, "depth_true_m");
+  EXPECT_NEAR(truth.y.back(), 1.0, 0.05);
+  // The tlog: 8-byte time then a frame, every record.
+  std::ifstream in(log.tlog_path(), std::ios::binary);
+  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
+  std::size_t at = 0, frames = 0;
+  while (at + 8 + link::header_len <= bytes.size()) {
+    ASSERT_EQ(bytes[at + 8], link::stx) << at;
+    at += 8 + link::header_len + bytes[at + 9] + link::checksum_len;
+    ++frames;
+  }
+  EXPECT_EQ(at, bytes.size());
+  EXPECT_GT(frames, l.frames);  // received and sent
+  EXPECT_TRUE(fs::exists(dir + "/log/" + fs::path(log.csv_path()).stem().string() + ".json"));
+}
+
+TEST(StationSim, LinkLossFailsafesTheVehicleWhichReArmsOnlyOnCommand) {
+  SimTransport t({});
+  Station st(t);
+  ASSERT_TRUE(st.run_until([&] { return st.link().connected; }, 5.0));
+  ASSERT_TRUE(st.arm(true));
+  ASSERT_TRUE(st.run_until([&] { return st.vehicle().armed(); }, 2.0));
+  // The station hangs for 3 s: the vehicle stops hearing it and disarms.
+  st.go_silent(3.0);
+  st.run_for(3.0);
+  EXPECT_FALSE(st.vehicle().armed());
+  bool said = false;
+  for (const std::string& e : st.take_events()) said = said || e == "vehicle: link lost: disarmed";
+  EXPECT_TRUE(said);
+  // Talking again: the vehicle stays disarmed until told.
+  st.run_for(3.0);
+  EXPECT_FALSE(st.vehicle().armed());
+  EXPECT_GT(st.vehicle().named.count("flags"), 0u);
+  EXPECT_TRUE(static_cast<unsigned>(st.vehicle().named.at("flags")) & (1u << 1)) << "link-lost flag";
+  ASSERT_TRUE(st.arm(true));
+  EXPECT_TRUE(st.run_until([&] { return st.vehicle().armed(); }, 2.0));
+}
+
+TEST(StationSim, VehicleSilenceIsALinkLossAndItsReturnIsReported) {
+  // A vehicle whose link dies: a transport that stops delivering for 5 s.
+  struct Cut final : Transport {
+    SimTransport inner{{}};
+    bool cut = false;
+    void send(const std::uint8_t* d, std::size_t n) override {
+      if (!cut) inner.send(d, n);
+    }
+    std::vector<std::uint8_t> advance(double dt) override {
+      std::vector<std::uint8_t> b = inner.advance(dt);
+      if (cut) b.clear();
+      return b;
+    }
+    double now_s() const override { return inner.now_s(); }
+    bool real_time() const override { return false; }
+    std::string describe() const override { return "cut"; }
+  } t;
+  Station st(t);
+  ASSERT_TRUE(st.run_until([&] { return st.link().connected; }, 5.0));
+  st.take_events();
+  t.cut = true;
+  st.run_for(5.0);
+  EXPECT_FALSE(st.link().connected);
+  t.cut = false;
+  st.run_for(2.0);
+  EXPECT_TRUE(st.link().connected);
+  const std::vector<std::string> e = st.take_events();
+  ASSERT_GE(e.size(), 2u);
+  EXPECT_EQ(e[0], "link lost");
+  EXPECT_EQ(std::count(e.begin(), e.end(), "link back"), 1);
+  EXPECT_EQ(st.link().link_losses, 1);
+  EXPECT_GT(st.link().lost, 0u) << "the frames the cut swallowed show as sequence gaps";
+}
+
+TEST(StationSim, IdentificationExperimentMissionEndsInManual) {
+  const std::string dir = temp_dir("exp");
+  const Mission m = load_mission(write_mission(dir, R"(
+[[step]]
+action = "arm"
+[[step]]
+action = "experiment"
+profile = "prbs"
+axis = "yaw"
+amplitude = 20
+step_s = 0.5
+duration_s = 20
+seed = 7
+[[step]]
+action = "disarm"
+)"));
+  SimTransportOptions o;
+  o.start_depth_m = 1.0;
+  SimTransport t(o);
+  Station st(t);
+  TelemetryLog log(dir + "/log", true);
+  st.set_log(&log);
+  ASSERT_TRUE(st.run_until([&] { return st.link().connected; }, 5.0));
+  const MissionResult r = run_mission(st, m);
+  ASSERT_TRUE(r.completed) << r.failure;
+  EXPECT_NEAR(r.duration_s, 21.0, 3.0);
+  log.close({});
+  const sysid::IdData d = sysid::read_csv(log.csv_path(), {"u_yaw"}, "yaw_rad");
+  int plus = 0, minus = 0;
+  for (double u : d.u[0]) {
+    if (std::abs(u - 20.0) < 1e-3) ++plus;
+    if (std::abs(u + 20.0) < 1e-3) ++minus;
+  }
+  EXPECT_GT(plus, 40);
+  EXPECT_GT(minus, 40);
+}
+
+TEST(StationFil, ScenarioOneMissionOnTheFirmware) {
+  const std::string dir = temp_dir("fil1");
+  const Mission m = load_mission(write_mission(dir, scenario_one));
+  FilTransport t({});
+  Station st(t);
+  TelemetryLog log(dir + "/log", true);
+  st.set_log(&log);
+  ASSERT_TRUE(st.run_until([&] { return st.link().connected; }, 5.0));
+  const MissionResult r = run_mission(st, m);
+  ASSERT_TRUE(r.completed) << r.failure;  // its wait_until: within 5 cm of 1.0 m by 25 s
+  ASSERT_TRUE(st.read_all_params());
+  EXPECT_FLOAT_EQ(st.vehicle().params.at("HV_KI"), 188.51f);
+  EXPECT_EQ(st.link().crc_errors, 0u);
+  EXPECT_EQ(t.resets(), 0);
+  log.close({});
+  const sysid::IdData d = sysid::read_csv(log.csv_path(), {"u_heave"}, "depth_m");
+  EXPECT_NEAR(d.ts, 0.1, 1e-9);
+  EXPECT_GT(d.y.size(), 240u);
+}
+
+// The vehicle at the far end of a pseudo-terminal, as a USB serial adapter would present it.
+TEST(StationSerial, PseudoTerminalCarriesTheLinkAndItsLossIsNoticed) {
+  int master = -1, slave = -1;
+  char name[128];
+  ASSERT_EQ(::openpty(&master, &slave, name, nullptr, nullptr), 0);
+  ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
+  std::atomic<bool> stop{false};
+  std::thread vehicle([&] {
+    SimTransport sim({});
+    const auto t0 = std::chrono::steady_clock::now();
+    while (!stop) {
+      std::uint8_t buf[512];
+      for (ssize_t n; (n = ::read(master, buf, sizeof buf)) > 0;) sim.send(buf, static_cast<std::size_t>(n));
+      // The simulated vehicle keeps real time.
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const std::vector<std::uint8_t> out = sim.advance(std::max(0.0, wall - sim.now_s()));
+      if (!out.empty() && ::write(master, out.data(), out.size()) < 0) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  });
+  {
+    SerialTransport port(name, 115200);
+    ::close(slave);  // the station holds its own descriptor
+    Station st(port);
+    EXPECT_TRUE(st.run_until([&] { return st.link().connected; }, 5.0)) << name;
+    EXPECT_TRUE(st.apply_param("HV_KP", 430.0f));
+    st.param_request("HV_KP");
+    EXPECT_TRUE(st.run_until([&] { return st.vehicle().params.count("HV_KP") != 0; }, 2.0));
+    st.run_for(1.0);
+    EXPECT_EQ(st.link().crc_errors, 0u);
+    EXPECT_GT(st.link().frames, 40u);  // about 70 a second
+    EXPECT_GT(st.link().latency_samples, 0u);
+    // The far end goes away (an unplugged adapter): the port closes, the link is lost.
+    stop = true;
+    vehicle.join();
+    ::close(master);
+    st.run_for(4.0);
+    EXPECT_FALSE(port.open());
+    EXPECT_FALSE(st.link().connected);
+    EXPECT_EQ(st.link().link_losses, 1);
+  }
+  EXPECT_THROW(SerialTransport("/nonexistent/tty", 115200), std::runtime_error);
+  EXPECT_THROW(SerialTransport(name, 12345), std::runtime_error);
+}
+
+TEST(Mission, BadFilesAreRefusedWithTheirLine) {
+  const std::string dir = temp_dir("bad");
+  struct Case {
+    const char* text;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"[[step]]\naction = \"fly\"\n", "mission.toml:1: unknown action 'fly'"},
+      {"[[step]]\naction = \"mode\"\nmode = \"auto\"\n", "mode 'auto' is not one of"},
+      {"[[step]]\naction = \"wait\"\nsecond = 3\n", "mission.toml:3: 'second' is not a key of action 'wait'"},
+      {"[[step]]\naction = \"setpoint\"\n", "'setpoint' needs depth or yaw"},
+      {"[[step]]\naction = \"setpoint\"\ndepth = nan\n", "'depth' must be a finite number"},
+      {"[[step]]\naction = \"arm\"\nat = 5\n[[step]]\naction = \"disarm\"\nat = 2\n", "mission.toml:4: 'at' = 2 s comes before"},
+      {"[[step]]\naction = \"gains\"\nheave = [1]\n", "'heave' must be [kp, ki]"},
+      {"[[step]]\naction = \"gains\"\nheave = \"missing.json\"\n", "missing.json: cannot open for reading"},
+      {"name = \"x\"\n", "no [[step]] in the mission"},
+      {"[[step]\n", "mission.toml:1:"},
+      {"speed = 3\n[[step]]\naction = \"arm\"\n", "mission.toml:1: unknown key 'speed'"},
+  };
+  for (const Case& c : cases) {
+    const std::string path = write_mission(dir, c.text);
+    try {
+      load_mission(path);
+      ADD_FAILURE() << "accepted: " << c.text;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(load_mission(dir + "/none.toml"), std::runtime_error);
+}
+
+TEST(Mission, AStepTheVehicleRefusesStopsTheMissionThere) {
+  const std::string dir = temp_dir("refuse");
+  // Depth hold without arming first: DO_SET_MODE is DENIED.
+  const Mission m = load_mission(write_mission(dir, "[[step]]\naction = \"mode\"\nmode = \"depth_hold\"\n[[step]]\naction = \"arm\"\n"));
+  SimTransport t({});
+  Station st(t);
+  ASSERT_TRUE(st.run_until([&] { return st.link().connected; }, 5.0));
+  const MissionResult r = run_mission(st, m);
+  EXPECT_FALSE(r.completed);
+  EXPECT_EQ(r.steps_done, 0u);
+  EXPECT_NE(r.failure.find("mission.toml:1: step 'mode'"), std::string::npos) << r.failure;
+  EXPECT_FALSE(st.vehicle().armed());
+}
+
+}  // namespace
+}  // namespace microrov::station
