@@ -6,7 +6,8 @@ add_library(microrov_station
   serial_transport.cpp
   sim_transport.cpp
   station.cpp
-  telemetry_log.cpp)
+  telemetry_log.cpp
+  udp_relay.cpp)
 add_library(microrov::station ALIAS microrov_station)
 target_include_directories(microrov_station PUBLIC ${PROJECT_SOURCE_DIR}/include
                                             PRIVATE ${PROJECT_SOURCE_DIR}/firmware)  # fw::Vehicle for --sim

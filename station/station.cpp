@@ -40,7 +40,6 @@ void Station::send(const Msg& m) {
   t_.send(buf, n);
   ++sent_;
   if (log_) log_->raw(buf, n);
-  if (forward_) forward_(buf, n);
 }
 
 void Station::send_raw(const std::uint8_t* data, std::size_t n) {
@@ -60,7 +59,6 @@ void Station::step() {
   }
   const std::vector<std::uint8_t> bytes = t_.advance(opt_.step_s);
   if (!bytes.empty()) {
-    if (forward_) forward_(bytes.data(), bytes.size());
     decoder_.push(bytes.data(), bytes.size(), [this](const link::Frame& f) { on_frame(f); });
   }
   const bool up = now() - last_vehicle_heartbeat_ <= opt_.link_timeout_s;
@@ -71,6 +69,7 @@ void Station::step() {
     events_.push_back(link_losses_ > 0 ? "link back" : "link up");
   }
   connected_ = up;
+  if (on_step_) on_step_();
   pace();
 }
 
@@ -90,6 +89,7 @@ void Station::on_frame(const link::Frame& f) {
   if (f.sysid() == opt_.sysid) return;  // our own frames echoed
   stats_.record(f);
   if (log_) log_->raw(f.data, f.size);
+  if (forward_) forward_(f.data, f.size);
   if (f.sysid() != vehicle_sysid) return;
   link::Heartbeat hb;
   link::Attitude att;

@@ -14,6 +14,7 @@
 #include "microrov/station/sim_transport.hpp"
 #include "microrov/station/station.hpp"
 #include "microrov/station/telemetry_log.hpp"
+#include "microrov/station/udp_relay.hpp"
 #include "microrov/vehicle/record.hpp"
 
 namespace microrov::cli {
@@ -31,7 +32,7 @@ struct StationArgs {
   double speed = -1.0, duration = 0.0, depth = 0.5;
   std::uint64_t seed = 1;
   std::vector<std::string> gains;
-  std::string save_params;
+  std::string save_params, udp;
   bool json = false, quiet = false;
 };
 
@@ -94,6 +95,17 @@ void run(const StationArgs& a) {
   station::Station st(*t, so);
   station::TelemetryLog log(a.log_dir, t->truth().has_value());
   st.set_log(&log);
+  std::unique_ptr<station::UdpRelay> relay;
+  if (!a.udp.empty()) {
+    relay = std::make_unique<station::UdpRelay>(a.udp);  // std::invalid_argument: exit 2
+    st.set_forward([&](const std::uint8_t* f, std::size_t n) { relay->send(f, n); });
+  }
+  st.set_on_step([&] {
+    if (relay) {
+      const std::vector<std::uint8_t> in = relay->receive();
+      if (!in.empty()) st.send_raw(in.data(), in.size());
+    }
+  });
   stop_requested = false;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -101,6 +113,7 @@ void run(const StationArgs& a) {
     if (!a.quiet) fmt::print(stderr, "[{:8.2f} s] {}\n", st.now(), s);
   };
   say(fmt::format("station on {}; logging to {}", t->describe(), log.csv_path()));
+  if (relay) say(fmt::format("relaying the vehicle's MAVLink to udp:{} (answers come back from port {})", relay->target(), relay->local_port()));
   auto drain = [&] {
     for (const std::string& e : st.take_events()) {
       say(e);
@@ -192,6 +205,7 @@ void add_station(CLI::App& app) {
                   "--sim/--fil: 1 real time, 0 as fast as possible (default: 0 with --mission or --duration, else 1)");
   sub->add_option("--seed", a->seed, "--sim/--fil: seed of the sensor noise")->default_val(1);
   sub->add_option("--depth", a->depth, "--sim/--fil: depth where the vehicle starts, m")->default_val(0.5);
+  sub->add_option("--udp", a->udp, "Relay the vehicle's MAVLink to [HOST:]PORT for QGroundControl or MAVProxy (e.g. 14550)");
   sub->add_flag("--json", a->json, "Print a JSON summary (what the log's sidecar holds)");
   sub->add_flag("--quiet", a->quiet, "No progress on stderr");
   sub->callback([a] { run(*a); });

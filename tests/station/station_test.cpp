@@ -319,3 +319,75 @@ TEST(Mission, AStepTheVehicleRefusesStopsTheMissionThere) {
 
 }  // namespace
 }  // namespace microrov::station
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
+#include "microrov/station/udp_relay.hpp"
+
+namespace microrov::station {
+namespace {
+
+// A second MAVLink tool on UDP (as QGroundControl on 14550): it sees the vehicle's frames and
+// its own commands reach the vehicle through the relay.
+TEST(StationUdp, RelayShowsTheVehicleToAnotherToolAndCarriesItsCommands) {
+  const int tool = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK, 0);
+  ASSERT_GE(tool, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::bind(tool, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+  socklen_t len = sizeof a;
+  ::getsockname(tool, reinterpret_cast<sockaddr*>(&a), &len);
+  UdpRelay relay("127.0.0.1:" + std::to_string(ntohs(a.sin_port)));
+  SimTransport t({});
+  Station st(t);
+  st.set_forward([&](const std::uint8_t* f, std::size_t n) { relay.send(f, n); });
+  st.set_on_step([&] {
+    const std::vector<std::uint8_t> in = relay.receive();
+    if (!in.empty()) st.send_raw(in.data(), in.size());
+  });
+  link::Decoder d;
+  std::map<std::uint32_t, int> seen;
+  std::optional<link::CommandAck> ack;
+  sockaddr_in from{};
+  auto drain = [&] {
+    std::uint8_t buf[2048];
+    socklen_t fl = sizeof from;
+    for (ssize_t r; (r = ::recvfrom(tool, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&from), &fl)) > 0;) {
+      d.push(buf, static_cast<std::size_t>(r), [&](const link::Frame& f) {
+        ++seen[f.msgid()];
+        link::CommandAck c;
+        if (link::decode(f, c)) ack = c;
+      });
+    }
+  };
+  st.run_for(2.0);
+  drain();
+  EXPECT_GE(seen[link::Heartbeat::id], 2);
+  EXPECT_GE(seen[link::Attitude::id], 15);
+  EXPECT_EQ(seen.count(link::ParamSet::id), 0u);  // only the vehicle's frames go out
+  // The tool arms the vehicle, as QGroundControl would, from its own system id.
+  link::Sender qgc(250, 190);
+  link::CommandLong c;
+  c.command = link::mav_cmd_component_arm_disarm;
+  c.param[0] = 1.0f;
+  c.target_system = 1;
+  std::uint8_t buf[link::frame_capacity<link::CommandLong>()];
+  const std::uint16_t n = qgc.encode(buf, c);
+  ASSERT_EQ(::sendto(tool, buf, n, 0, reinterpret_cast<sockaddr*>(&from), sizeof from), n);
+  st.run_for(1.5);
+  drain();
+  ASSERT_TRUE(ack.has_value());
+  EXPECT_EQ(ack->result, link::mav_result_accepted);
+  EXPECT_TRUE(st.vehicle().armed());
+  EXPECT_EQ(st.link().crc_errors, 0u);
+  ::close(tool);
+  EXPECT_THROW(UdpRelay("localhost:x"), std::invalid_argument);
+  EXPECT_THROW(UdpRelay("myhost:14550"), std::invalid_argument);
+  EXPECT_THROW(UdpRelay("70000"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace microrov::station

@@ -95,10 +95,13 @@ class Station {
   Transport& transport() { return t_; }
   // Events since the last call: "link lost", "link back", "vehicle: <STATUSTEXT>".
   std::vector<std::string> take_events();
-  // Extra sink for every frame received and sent (raw bytes), e.g. the UDP relay.
+  // Extra sink for every frame the vehicle sends, e.g. the UDP relay.
   void set_forward(std::function<void(const std::uint8_t*, std::size_t)> f) { forward_ = std::move(f); }
   // Bytes to send from another MAVLink tool (the UDP relay's return path).
   void send_raw(const std::uint8_t* data, std::size_t n);
+  // Called at the end of every step (the relay's return path, the dashboard's queue). It may
+  // send (command, setpoint, param_set, send_raw) but not wait: no run_*, no confirming helper.
+  void set_on_step(std::function<void()> f) { on_step_ = std::move(f); }
 
  private:
   template <typename Msg>
@@ -116,6 +119,7 @@ class Station {
   VehicleState v_;
   TelemetryLog* log_ = nullptr;
   std::function<void(const std::uint8_t*, std::size_t)> forward_;
+  std::function<void()> on_step_;
   std::vector<std::string> events_;
   std::map<std::uint16_t, std::uint8_t> last_ack_;  // command -> MAV_RESULT
   std::map<std::string, double> pending_;  // "cmd 400", "param HV_KP" -> time sent

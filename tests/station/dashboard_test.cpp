@@ -1,0 +1,396 @@
+#include "microrov/station/dashboard.hpp"
+
+#include <gtest/gtest.h>
+#include <httplib.h>
+#include <stdlib.h>
+
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace microrov::station {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const char* const index_text =
+    "<!doctype html><html><head><link rel=\"stylesheet\" href=\"/assets/dashboard.css\">"
+    "<script src=\"/assets/dashboard.js\"></script></head><body>depth</body></html>\n";
+const char* const csp = "default-src 'self'; style-src 'self' 'unsafe-inline'";
+
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+  ASSERT_TRUE(out.good()) << p;
+}
+
+// A temporary assets directory with small stand-ins for the page, and a file beside it that
+// must never be served.
+class AssetsDir {
+ public:
+  AssetsDir() {
+    std::string tmpl = (fs::temp_directory_path() / "dashboard_test_XXXXXX").string();
+    if (!::mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
+    root_ = tmpl;
+    fs::create_directory(dir());
+    write(dir() / "index.html", index_text);
+    write(dir() / "dashboard.js", "console.log('dashboard');\n");
+    write(dir() / "dashboard.css", "body { color: black; }\n");
+    write(dir() / "uPlot.iife.min.js", "var uPlot = 1;\n");
+    write(dir() / "uPlot.min.css", ".uplot {}\n");
+    write(dir() / "secret.txt", "inside-secret\n");
+    write(root_ / "secret.txt", "outside-secret\n");
+  }
+  ~AssetsDir() {
+    std::error_code ec;
+    fs::remove_all(root_, ec);
+  }
+  fs::path dir() const { return root_ / "web"; }
+
+ private:
+  fs::path root_;
+};
+
+json fake_snapshot() {
+  return {{"t", 12.5},
+          {"connected", true},
+          {"armed", false},
+          {"mode", "depth_hold"},
+          {"vehicle", {{"depth_m", 1.25}, {"servo", {1650, 1490, 1510}}}},
+          {"series", {{"t", {12.4, 12.5}}, {"depth_m", {1.2, 1.25}}}},
+          {"events", {"link up"}}};
+}
+
+// The station's side: records what reached it and answers like the station would.
+struct FakeStation {
+  std::mutex m;
+  std::vector<json> commands;
+  json reply = {{"ok", true}, {"message", "depth setpoint 1.2 m"}};
+
+  Dashboard::Snapshot snapshot() {
+    return [] { return fake_snapshot(); };
+  }
+  Dashboard::Command command() {
+    return [this](const json& request) {
+      std::lock_guard<std::mutex> lock(m);
+      commands.push_back(request);
+      return reply;
+    };
+  }
+};
+
+DashboardOptions options(const AssetsDir& a, const std::string& token = "") {
+  DashboardOptions o;
+  o.port = 0;
+  o.assets_dir = a.dir().string();
+  o.token = token;
+  return o;
+}
+
+class DashboardTest : public ::testing::Test {
+ protected:
+  void start(const std::string& token = "") {
+    dash_ = std::make_unique<Dashboard>(options(assets_, token), station_.snapshot(), station_.command());
+    client_ = std::make_unique<httplib::Client>("127.0.0.1", dash_->port());
+    client_->set_connection_timeout(2);
+    client_->set_read_timeout(5);
+  }
+  httplib::Result post(const std::string& body, const std::string& type = "application/json") {
+    return client_->Post("/api/command", body, type.c_str());
+  }
+
+  AssetsDir assets_;
+  FakeStation station_;
+  std::unique_ptr<Dashboard> dash_;
+  std::unique_ptr<httplib::Client> client_;
+};
+
+TEST_F(DashboardTest, ServesThePage) {
+  start();
+  EXPECT_GT(dash_->port(), 0);
+  EXPECT_EQ(dash_->url(), "http://127.0.0.1:" + std::to_string(dash_->port()) + "/");
+  auto r = client_->Get("/");
+  ASSERT_TRUE(r) << httplib::to_string(r.error());
+  EXPECT_EQ(r->status, 200);
+  EXPECT_EQ(r->body, index_text);
+  EXPECT_EQ(r->get_header_value("Content-Type"), "text/html; charset=utf-8");
+  EXPECT_EQ(r->get_header_value("Content-Security-Policy"), csp);
+}
+
+TEST_F(DashboardTest, ServesEachAsset) {
+  start();
+  const std::vector<std::pair<std::string, std::string>> expected = {
+      {"dashboard.js", "console.log('dashboard');\n"},
+      {"dashboard.css", "body { color: black; }\n"},
+      {"uPlot.iife.min.js", "var uPlot = 1;\n"},
+      {"uPlot.min.css", ".uplot {}\n"},
+      {"index.html", index_text}};
+  for (const auto& [name, text] : expected) {
+    auto r = client_->Get(("/assets/" + name).c_str());
+    ASSERT_TRUE(r) << name;
+    EXPECT_EQ(r->status, 200) << name;
+    EXPECT_EQ(r->body, text) << name;
+  }
+  auto js = client_->Get("/assets/dashboard.js");
+  ASSERT_TRUE(js);
+  EXPECT_EQ(js->get_header_value("Content-Type"), "text/javascript; charset=utf-8");
+  auto css = client_->Get("/assets/uPlot.min.css");
+  ASSERT_TRUE(css);
+  EXPECT_EQ(css->get_header_value("Content-Type"), "text/css; charset=utf-8");
+}
+
+TEST_F(DashboardTest, StateIsTheSnapshot) {
+  start();
+  auto r = client_->Get("/api/state");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  EXPECT_EQ(r->get_header_value("Content-Type"), "application/json");
+  EXPECT_EQ(r->get_header_value("Cache-Control"), "no-store");
+  EXPECT_EQ(r->get_header_value("Content-Security-Policy"), csp);
+  EXPECT_EQ(json::parse(r->body), fake_snapshot());
+}
+
+TEST_F(DashboardTest, CommandReachesTheStationAndItsReplyComesBack) {
+  start();
+  const json request = {{"action", "setpoint"}, {"depth", 1.2}};
+  auto r = post(request.dump());
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  EXPECT_EQ(r->get_header_value("Cache-Control"), "no-store");
+  EXPECT_EQ(json::parse(r->body), station_.reply);
+  ASSERT_EQ(station_.commands.size(), 1u);
+  EXPECT_EQ(station_.commands[0], request);
+
+  // A refusal is still a reply: 200 with ok=false.
+  station_.reply = {{"ok", false}, {"message", "not armed"}};
+  r = post(R"({"action":"mode","mode":"manual"})");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  EXPECT_EQ(json::parse(r->body), station_.reply);
+  ASSERT_EQ(station_.commands.size(), 2u);
+  EXPECT_EQ(station_.commands[1], json({{"action", "mode"}, {"mode", "manual"}}));
+}
+
+TEST_F(DashboardTest, BadCommandBodiesGet400) {
+  start();
+  for (const std::string body : {"", "not json", "[1, 2]", "42", R"({"depth": 1.0})", R"({"action": 3})"}) {
+    auto r = post(body);
+    ASSERT_TRUE(r) << body;
+    EXPECT_EQ(r->status, 400) << body;
+    const json reply = json::parse(r->body, nullptr, false);
+    ASSERT_TRUE(reply.is_object()) << body << " -> " << r->body;
+    EXPECT_EQ(reply["ok"], false) << body;
+    EXPECT_FALSE(reply["message"].get<std::string>().empty()) << body;
+  }
+  EXPECT_TRUE(station_.commands.empty());
+}
+
+TEST_F(DashboardTest, CommandsMustBeJsonFromThisOrigin) {
+  start();
+  // What a cross-site form could send without a preflight.
+  auto r = post(R"({"action":"arm"})", "text/plain");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 415);
+  r = client_->Post("/api/command", {{"Origin", "http://evil.example"}}, R"({"action":"arm"})", "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 403);
+  EXPECT_TRUE(station_.commands.empty());
+  // DNS rebinding: a foreign name resolving to 127.0.0.1.
+  auto s = client_->Get("/api/state", {{"Host", "evil.example:" + std::to_string(dash_->port())}});
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->status, 403);
+}
+
+TEST_F(DashboardTest, HandlerFailuresAre500WithAMessage) {
+  station_.reply = json::array();  // not {"ok": ...}
+  start();
+  auto r = post(R"({"action":"arm"})");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 500);
+  EXPECT_EQ(json::parse(r->body)["ok"], false);
+
+  Dashboard failing(options(assets_), [] () -> json { throw std::runtime_error("no vehicle yet"); },
+                    [](const json&) -> json { throw std::runtime_error("link down"); });
+  httplib::Client c("127.0.0.1", failing.port());
+  auto s = c.Get("/api/state");
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->status, 500);
+  EXPECT_NE(s->body.find("no vehicle yet"), std::string::npos) << s->body;
+  auto p = c.Post("/api/command", R"({"action":"arm"})", "application/json");
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->status, 500);
+  EXPECT_NE(p->body.find("link down"), std::string::npos) << p->body;
+}
+
+TEST_F(DashboardTest, OnlyTheFiveAssetsAreServed) {
+  start();
+  for (const char* path : {"/assets/secret.txt", "/assets/", "/assets/../secret.txt", "/assets/..%2Fsecret.txt",
+                           "/assets/%2e%2e/secret.txt", "/assets/../../secret.txt", "/assets/dashboard.js/../secret.txt",
+                           "/assets/./index.html", "/index.html", "/secret.txt", "/../secret.txt", "/api/other"}) {
+    auto r = client_->Get(path);
+    ASSERT_TRUE(r) << path;
+    EXPECT_EQ(r->status, 404) << path;
+    EXPECT_EQ(r->body.find("secret"), std::string::npos) << path << " -> " << r->body;
+    EXPECT_EQ(r->get_header_value("Content-Security-Policy"), csp) << path;
+  }
+}
+
+TEST_F(DashboardTest, MissingAssetIs404NamingIt) {
+  fs::remove(assets_.dir() / "uPlot.iife.min.js");
+  start();
+  auto r = client_->Get("/assets/uPlot.iife.min.js");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 404);
+  EXPECT_NE(r->body.find("uPlot.iife.min.js"), std::string::npos) << r->body;
+}
+
+TEST_F(DashboardTest, TokenIsRequiredOnEveryRequest) {
+  start("s3cret-42");
+  EXPECT_EQ(dash_->url(), "http://127.0.0.1:" + std::to_string(dash_->port()) + "/?token=s3cret-42");
+  for (const char* path : {"/", "/api/state", "/assets/dashboard.js", "/assets/secret.txt"}) {
+    auto none = client_->Get(path);
+    ASSERT_TRUE(none) << path;
+    EXPECT_EQ(none->status, 401) << path;
+    EXPECT_EQ(none->get_header_value("Content-Security-Policy"), csp) << path;
+    for (const std::string wrong : {"s3cret-4", "s3cret-421", "S3CRET-42", ""}) {
+      auto q = client_->Get((std::string(path) + "?token=" + wrong).c_str());
+      ASSERT_TRUE(q) << path;
+      EXPECT_EQ(q->status, 401) << path << " with " << wrong;
+      auto h = client_->Get(path, {{"Authorization", "Bearer " + wrong}});
+      ASSERT_TRUE(h) << path;
+      EXPECT_EQ(h->status, 401) << path << " with " << wrong;
+    }
+  }
+  auto p = post(R"({"action":"arm"})");
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->status, 401);
+  EXPECT_TRUE(station_.commands.empty());
+
+  auto state_h = client_->Get("/api/state", {{"Authorization", "Bearer s3cret-42"}});
+  ASSERT_TRUE(state_h);
+  EXPECT_EQ(state_h->status, 200);
+  EXPECT_EQ(json::parse(state_h->body), fake_snapshot());
+  auto state_q = client_->Get("/api/state?token=s3cret-42");
+  ASSERT_TRUE(state_q);
+  EXPECT_EQ(state_q->status, 200);
+  EXPECT_EQ(json::parse(state_q->body), fake_snapshot());
+
+  // The page's references to its assets carry the token; the rest of it is unchanged.
+  std::string expected_page = index_text;
+  for (const std::string ref : {"/assets/dashboard.css", "/assets/dashboard.js"})
+    expected_page.insert(expected_page.find(ref) + ref.size(), "?token=s3cret-42");
+  auto page_h = client_->Get("/", {{"Authorization", "bearer s3cret-42"}});
+  ASSERT_TRUE(page_h);
+  EXPECT_EQ(page_h->status, 200);
+  EXPECT_EQ(page_h->body, expected_page);
+  auto page_q = client_->Get("/?token=s3cret-42");
+  ASSERT_TRUE(page_q);
+  EXPECT_EQ(page_q->status, 200);
+  EXPECT_EQ(page_q->body, expected_page);
+  auto js = client_->Get("/assets/dashboard.js?token=s3cret-42");
+  ASSERT_TRUE(js);
+  EXPECT_EQ(js->status, 200);
+
+  auto cmd = client_->Post("/api/command?token=s3cret-42", R"({"action":"arm"})", "application/json");
+  ASSERT_TRUE(cmd);
+  EXPECT_EQ(cmd->status, 200);
+  EXPECT_EQ(station_.commands.size(), 1u);
+}
+
+TEST_F(DashboardTest, TokenInTheUrlIsPercentEncoded) {
+  start("a/b+c=");
+  EXPECT_EQ(dash_->url(), "http://127.0.0.1:" + std::to_string(dash_->port()) + "/?token=a%2Fb%2Bc%3D");
+  auto r = client_->Get("/api/state?token=a%2Fb%2Bc%3D");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+}
+
+TEST(Dashboard, RefusesAnOpenHostWithoutAToken) {
+  AssetsDir a;
+  FakeStation st;
+  DashboardOptions o = options(a);
+  o.host = "0.0.0.0";
+  EXPECT_THROW(Dashboard(o, st.snapshot(), st.command()), std::invalid_argument);
+  o.host = "192.168.1.10";
+  EXPECT_THROW(Dashboard(o, st.snapshot(), st.command()), std::invalid_argument);
+  o.host = "127.0.0.1";
+  o.token = "two words";
+  EXPECT_THROW(Dashboard(o, st.snapshot(), st.command()), std::invalid_argument);
+  o.token.clear();
+  o.port = 70000;
+  EXPECT_THROW(Dashboard(o, st.snapshot(), st.command()), std::invalid_argument);
+  o.port = 0;
+  EXPECT_THROW(Dashboard(o, nullptr, st.command()), std::invalid_argument);
+}
+
+TEST(Dashboard, AcceptsLoopbackNamesWithoutAToken) {
+  AssetsDir a;
+  FakeStation st;
+  for (const char* host : {"localhost", "127.0.0.2"}) {
+    DashboardOptions o = options(a);
+    o.host = host;
+    Dashboard d(o, st.snapshot(), st.command());
+    EXPECT_EQ(d.url(), std::string("http://") + host + ":" + std::to_string(d.port()) + "/");
+    httplib::Client c(host, d.port());
+    auto r = c.Get("/api/state");
+    ASSERT_TRUE(r) << host;
+    EXPECT_EQ(r->status, 200) << host;
+  }
+}
+
+TEST(Dashboard, RefusesAnAssetsDirWithoutThePage) {
+  AssetsDir a;
+  FakeStation st;
+  fs::remove(a.dir() / "index.html");
+  try {
+    Dashboard d(options(a), st.snapshot(), st.command());
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("index.html"), std::string::npos) << e.what();
+  }
+  DashboardOptions o = options(a);
+  o.assets_dir.clear();
+  EXPECT_THROW(Dashboard(o, st.snapshot(), st.command()), std::invalid_argument);
+}
+
+TEST(Dashboard, PortInUseIsARuntimeErrorNamingIt) {
+  AssetsDir a;
+  FakeStation st;
+  Dashboard first(options(a), st.snapshot(), st.command());
+  DashboardOptions o = options(a);
+  o.port = first.port();
+  try {
+    Dashboard second(o, st.snapshot(), st.command());
+    FAIL() << "bound a port already in use";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("127.0.0.1:" + std::to_string(first.port())), std::string::npos)
+        << e.what();
+  }
+  // The first one still answers.
+  httplib::Client c("127.0.0.1", first.port());
+  auto r = c.Get("/api/state");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+}
+
+TEST(Dashboard, DestructorStopsServing) {
+  AssetsDir a;
+  FakeStation st;
+  int port = 0;
+  {
+    Dashboard d(options(a), st.snapshot(), st.command());
+    port = d.port();
+    httplib::Client c("127.0.0.1", port);
+    ASSERT_TRUE(c.Get("/api/state"));
+  }
+  httplib::Client c("127.0.0.1", port);
+  c.set_connection_timeout(1);
+  EXPECT_FALSE(c.Get("/api/state"));
+}
+
+}  // namespace
+}  // namespace microrov::station
