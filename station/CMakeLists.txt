@@ -2,6 +2,7 @@
 # speaking MAVLink), the link, logs and missions.
 add_library(microrov_station
   fil_transport.cpp
+  live_state.cpp
   mission.cpp
   serial_transport.cpp
   sim_transport.cpp

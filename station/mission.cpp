@@ -210,14 +210,18 @@ Mission load_mission(const std::string& path) {
   return m;
 }
 
-MissionResult run_mission(Station& st, const Mission& m) {
+MissionResult run_mission(Station& st, const Mission& m, const std::function<bool()>& stop,
+                          const std::function<void(std::size_t)>& progress) {
   MissionResult r;
+  bool stopped = false;
   const double t0 = st.now();
   std::optional<float> depth_sp, yaw_sp;
   double next_resend = 0.0;
   // Steps the station, re-sending the setpoint every second.
   auto run_until = [&](const std::function<bool()>& done, double timeout) {
     return st.run_until([&] {
+      if (stop && stop()) stopped = true;
+      if (stopped) return true;
       if ((depth_sp || yaw_sp) && st.now() >= next_resend) {
         st.setpoint(depth_sp.value_or(std::nanf("")), yaw_sp.value_or(std::nanf("")));
         next_resend = st.now() + 1.0;
@@ -228,11 +232,13 @@ MissionResult run_mission(Station& st, const Mission& m) {
   for (const MissionStep& s : m.steps) {
     const std::string where = fmt::format("{}:{}: step '{}'", m.path, s.line, s.action);
     auto fail = [&](const std::string& why) {
-      r.failure = where + ": " + why;
+      r.failure = where + ": " + (stopped ? std::string("stopped by the operator") : why);
       r.duration_s = st.now() - t0;
       return r;
     };
+    if (progress) progress(r.steps_done);
     if (s.at) run_until([&] { return st.now() - t0 >= *s.at; }, *s.at + 1.0);
+    if (stopped || (stop && stop())) return fail("stopped by the operator");
     const std::string& a = s.action;
     if (a == "arm" || a == "disarm") {
       if (!st.arm(a == "arm")) return fail("refused or not acknowledged (is the link up?)");
@@ -279,6 +285,7 @@ MissionResult run_mission(Station& st, const Mission& m) {
       for (const auto& [id, v] : st.vehicle().params) j[id] = v;
       vehicle::write_file_atomically(s.file, j.dump(2) + "\n");
     }
+    if (stopped) return fail("stopped by the operator");
     ++r.steps_done;
   }
   r.completed = true;

@@ -18,6 +18,7 @@
 // mission then stops there. Relative file names are taken from the mission file's directory.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -62,6 +63,9 @@ struct MissionResult {
   double duration_s = 0.0;
 };
 
-MissionResult run_mission(Station& station, const Mission& m);
+// stop: checked every loop period; true ends the mission as failed ("stopped"). progress: told
+// the step about to run (0-based) before each step.
+MissionResult run_mission(Station& station, const Mission& m, const std::function<bool()>& stop = {},
+                          const std::function<void(std::size_t)>& progress = {});
 
 }  // namespace microrov::station

@@ -93,6 +93,7 @@ class Station {
   VehicleState& vehicle() { return v_; }
   LinkReport link() const;
   Transport& transport() { return t_; }
+  const Transport& transport() const { return t_; }
   // Events since the last call: "link lost", "link back", "vehicle: <STATUSTEXT>".
   std::vector<std::string> take_events();
   // Extra sink for every frame the vehicle sends, e.g. the UDP relay.

@@ -1,0 +1,157 @@
+#include "microrov/station/live_state.hpp"
+
+#include <array>
+#include <cmath>
+#include <map>
+
+#include "microrov/station/station.hpp"
+
+namespace microrov::station {
+
+namespace {
+const std::map<std::string, link::Mode>& modes() {
+  static const std::map<std::string, link::Mode> m = {{"disarmed", link::Mode::disarmed},
+                                                      {"manual", link::Mode::manual},
+                                                      {"depth_hold", link::Mode::depth_hold},
+                                                      {"heading_hold", link::Mode::heading_hold},
+                                                      {"depth_heading_hold", link::Mode::depth_heading_hold},
+                                                      {"experiment", link::Mode::experiment}};
+  return m;
+}
+
+std::string mode_name(link::Mode m) {
+  for (const auto& [name, mode] : modes())
+    if (mode == m) return name;
+  return "unknown";
+}
+
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+bool is_number(const nlohmann::json& j, const char* k) { return j.contains(k) && j[k].is_number() && std::isfinite(j[k].get<double>()); }
+}  // namespace
+
+void LiveState::update(const Station& st, const MissionStatus& mission, const std::vector<std::string>& new_events) {
+  const VehicleState& v = st.vehicle();
+  auto named = [&](const char* n) { return v.named.count(n) ? static_cast<double>(v.named.at(n)) : std::nan(""); };
+  if (v.position && v.attitude) {
+    const double t = v.position->time_boot_ms * 1e-3;
+    if (t < last_t_) series_.clear();  // the vehicle restarted
+    if (t != last_t_) {
+      series_.push_back({t, v.position->z, named("depth_sp"), v.attitude->yaw, named("yaw_sp"), named("u_heave"), named("u_yaw")});
+      while (!series_.empty() && series_.front()[0] < t - window_s_) series_.pop_front();
+      last_t_ = t;
+    }
+  }
+  for (const std::string& e : new_events) {
+    events_.push_back(e);
+    if (events_.size() > 20) events_.pop_front();
+  }
+  if (last_build_ >= 0.0 && st.now() - last_build_ < 0.1 && st.now() >= last_build_) return;
+  last_build_ = st.now();
+  nlohmann::json j = build(st, mission);
+  const std::lock_guard<std::mutex> lock(m_);
+  snapshot_ = std::move(j);
+}
+
+nlohmann::json LiveState::build(const Station& st, const MissionStatus& mission) const {
+  const VehicleState& v = st.vehicle();
+  const LinkReport l = st.link();
+  nlohmann::json j;
+  j["t"] = st.now();
+  j["transport"] = st.transport().describe();
+  j["connected"] = l.connected;
+  j["armed"] = v.armed();
+  j["mode"] = v.mode() ? nlohmann::json(mode_name(*v.mode())) : nlohmann::json(nullptr);
+  const unsigned flags = v.named.count("flags") ? static_cast<unsigned>(v.named.at("flags")) : 0u;
+  j["flags"] = {{"params_defaulted", (flags & 1u) != 0},  {"link_lost", (flags & 2u) != 0},
+                {"depth_fault", (flags & 4u) != 0},       {"gyro_fault", (flags & 8u) != 0},
+                {"ascending", (flags & 16u) != 0},        {"reset_watchdog", (flags & 32u) != 0}};
+  j["link"] = {{"frames", l.frames}, {"lost", l.lost}, {"crc_errors", l.crc_errors}, {"bytes_dropped", l.bytes_dropped},
+               {"sent", l.sent},     {"latency_ms", {{"mean", l.latency_mean_ms}, {"max", l.latency_max_ms}, {"samples", l.latency_samples}}},
+               {"link_losses", l.link_losses}};
+  auto named = [&](const char* n) { return v.named.count(n) ? finite_or_null(v.named.at(n)) : nlohmann::json(nullptr); };
+  nlohmann::json veh;
+  veh["depth_m"] = v.position ? finite_or_null(v.position->z) : nlohmann::json(nullptr);
+  veh["yaw_rad"] = v.attitude ? finite_or_null(v.attitude->yaw) : nlohmann::json(nullptr);
+  veh["yaw_rate_rad_s"] = v.attitude ? finite_or_null(v.attitude->yawspeed) : nlohmann::json(nullptr);
+  veh["depth_sp_m"] = named("depth_sp");
+  veh["yaw_sp_rad"] = named("yaw_sp");
+  veh["u_heave"] = named("u_heave");
+  veh["u_yaw"] = named("u_yaw");
+  veh["servo"] = v.servo ? nlohmann::json({v.servo->servo_raw[0], v.servo->servo_raw[1], v.servo->servo_raw[2]})
+                         : nlohmann::json(nullptr);
+  j["vehicle"] = veh;
+  static const char* names[] = {"t", "depth_m", "depth_sp_m", "yaw_rad", "yaw_sp_rad", "u_heave", "u_yaw"};
+  nlohmann::json series = nlohmann::json::object();
+  for (std::size_t c = 0; c < 7; ++c) {
+    nlohmann::json col = nlohmann::json::array();
+    for (const auto& row : series_) col.push_back(finite_or_null(row[c]));
+    series[names[c]] = std::move(col);
+  }
+  j["series"] = std::move(series);
+  nlohmann::json params = nlohmann::json::object();
+  for (const auto& [id, value] : v.params) params[id] = finite_or_null(value);
+  j["params"] = std::move(params);
+  j["mission"] = {{"name", mission.name}, {"state", mission.state}, {"step", mission.step}, {"steps", mission.steps},
+                  {"message", mission.message}};
+  j["events"] = nlohmann::json(std::vector<std::string>(events_.begin(), events_.end()));
+  return j;
+}
+
+std::vector<nlohmann::json> LiveState::take_commands() {
+  const std::lock_guard<std::mutex> lock(m_);
+  std::vector<nlohmann::json> out(commands_.begin(), commands_.end());
+  commands_.clear();
+  return out;
+}
+
+nlohmann::json LiveState::snapshot() const {
+  const std::lock_guard<std::mutex> lock(m_);
+  return snapshot_;
+}
+
+nlohmann::json LiveState::queue_command(const nlohmann::json& c) {
+  auto no = [](const std::string& why) { return nlohmann::json{{"ok", false}, {"message", why}}; };
+  if (!c.is_object() || !c.contains("action") || !c["action"].is_string()) return no("a command is {\"action\": ...}");
+  const std::string a = c["action"];
+  if (a == "mode") {
+    if (!c.contains("mode") || !c["mode"].is_string() || !modes().count(c["mode"].get<std::string>()) || c["mode"] == "experiment")
+      return no("mode must be one of disarmed, manual, depth_hold, heading_hold, depth_heading_hold");
+  } else if (a == "setpoint") {
+    const bool d = is_number(c, "depth"), y = is_number(c, "yaw");
+    if (!d && !y) return no("setpoint needs a finite depth or yaw");
+    if (d && (c["depth"].get<double>() < 0.0 || c["depth"].get<double>() > 30.0)) return no("depth must be within 0 .. 30 m");
+  } else if (a == "param") {
+    if (!c.contains("name") || !c["name"].is_string() || c["name"].get<std::string>().empty() || c["name"].get<std::string>().size() > 16)
+      return no("param needs a name of 1 to 16 characters");
+    if (!is_number(c, "value")) return no("param needs a finite value");
+  } else if (a == "mission") {
+    if (!c.contains("run") || !c["run"].is_boolean()) return no("mission needs run: true or false");
+  } else if (a != "arm" && a != "disarm") {
+    return no("unknown action '" + a + "'");
+  }
+  const std::lock_guard<std::mutex> lock(m_);
+  if (commands_.size() > 100) return no("too many commands queued");
+  commands_.push_back(c);
+  return {{"ok", true}, {"message", a + " sent"}};
+}
+
+std::string apply_command(Station& st, const nlohmann::json& c) {
+  const std::string a = c.at("action");
+  if (a == "arm" || a == "disarm") {
+    st.command(link::mav_cmd_component_arm_disarm, a == "arm" ? 1.0f : 0.0f);
+  } else if (a == "mode") {
+    const link::Mode m = modes().at(c.at("mode").get<std::string>());
+    if (m == link::Mode::disarmed) st.command(link::mav_cmd_component_arm_disarm, 0.0f);
+    else st.command(link::mav_cmd_do_set_mode, 1.0f, static_cast<float>(m));
+  } else if (a == "setpoint") {
+    const float d = is_number(c, "depth") ? c["depth"].get<float>() : std::nanf("");
+    const float y = is_number(c, "yaw") ? c["yaw"].get<float>() : std::nanf("");
+    st.setpoint(d, y);
+  } else if (a == "param") {
+    st.param_set(c.at("name").get<std::string>(), c.at("value").get<float>());
+  }
+  return "dashboard: " + c.dump();
+}
+
+}  // namespace microrov::station
