@@ -15,3 +15,31 @@ target_include_directories(microrov_station PUBLIC ${PROJECT_SOURCE_DIR}/include
 target_link_libraries(microrov_station PUBLIC microrov::link microrov::vehicle nlohmann_json::nlohmann_json
                                        PRIVATE microrov::fil fmt::fmt tomlplusplus::tomlplusplus)
 microrov_warnings(microrov_station)
+
+# The dashboard: cpp-httplib (Debian builds it as a library, with TLS and compression switched on,
+# so its compile definitions come from pkg-config) and its page, served from the build tree with
+# uPlot, which the build installs from npm (station/web/package.json, pinned by its lock file).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
+target_sources(microrov_station PRIVATE dashboard.cpp)
+target_link_libraries(microrov_station PRIVATE PkgConfig::HTTPLIB)
+set(assets ${CMAKE_BINARY_DIR}/station/web)
+foreach(f index.html dashboard.js dashboard.css)
+  configure_file(web/${f} ${assets}/${f} COPYONLY)
+endforeach()
+set(npm_dir ${CMAKE_CURRENT_BINARY_DIR}/npm)
+configure_file(web/package.json ${npm_dir}/package.json COPYONLY)
+configure_file(web/package-lock.json ${npm_dir}/package-lock.json COPYONLY)
+find_program(MICROROV_NPM npm)
+if(MICROROV_NPM)
+  add_custom_command(OUTPUT ${assets}/uPlot.iife.min.js ${assets}/uPlot.min.css
+                     COMMAND ${MICROROV_NPM} ci --prefix ${npm_dir} --no-audit --no-fund --loglevel=error
+                     COMMAND ${CMAKE_COMMAND} -E copy ${npm_dir}/node_modules/uplot/dist/uPlot.iife.min.js ${assets}/
+                     COMMAND ${CMAKE_COMMAND} -E copy ${npm_dir}/node_modules/uplot/dist/uPlot.min.css ${assets}/
+                     DEPENDS ${npm_dir}/package.json ${npm_dir}/package-lock.json
+                     COMMENT "npm ci: uPlot for the dashboard" VERBATIM)
+  add_custom_target(dashboard_assets ALL DEPENDS ${assets}/uPlot.iife.min.js ${assets}/uPlot.min.css)
+else()
+  message(WARNING "npm not found: the dashboard's chart library is not installed (install npm)")
+endif()
+target_compile_definitions(microrov_station PRIVATE MICROROV_STATION_ASSETS="${assets}")

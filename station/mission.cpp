@@ -232,13 +232,13 @@ MissionResult run_mission(Station& st, const Mission& m, const std::function<boo
   for (const MissionStep& s : m.steps) {
     const std::string where = fmt::format("{}:{}: step '{}'", m.path, s.line, s.action);
     auto fail = [&](const std::string& why) {
-      r.failure = where + ": " + (stopped ? std::string("stopped by the operator") : why);
+      r.failure = where + ": " + (stopped ? std::string("stopped before its end (the dashboard's Stop, or a signal)") : why);
       r.duration_s = st.now() - t0;
       return r;
     };
     if (progress) progress(r.steps_done);
     if (s.at) run_until([&] { return st.now() - t0 >= *s.at; }, *s.at + 1.0);
-    if (stopped || (stop && stop())) return fail("stopped by the operator");
+    if (stopped || (stop && stop())) return fail("stopped before its end (the dashboard's Stop, or a signal)");
     const std::string& a = s.action;
     if (a == "arm" || a == "disarm") {
       if (!st.arm(a == "arm")) return fail("refused or not acknowledged (is the link up?)");
@@ -285,7 +285,7 @@ MissionResult run_mission(Station& st, const Mission& m, const std::function<boo
       for (const auto& [id, v] : st.vehicle().params) j[id] = v;
       vehicle::write_file_atomically(s.file, j.dump(2) + "\n");
     }
-    if (stopped) return fail("stopped by the operator");
+    if (stopped) return fail("stopped before its end (the dashboard's Stop, or a signal)");
     ++r.steps_done;
   }
   r.completed = true;

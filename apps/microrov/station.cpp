@@ -8,7 +8,9 @@
 #include <memory>
 
 #include "cli_support.hpp"
+#include "microrov/station/dashboard.hpp"
 #include "microrov/station/fil_transport.hpp"
+#include "microrov/station/live_state.hpp"
 #include "microrov/station/mission.hpp"
 #include "microrov/station/serial_transport.hpp"
 #include "microrov/station/sim_transport.hpp"
@@ -32,7 +34,7 @@ struct StationArgs {
   double speed = -1.0, duration = 0.0, depth = 0.5;
   std::uint64_t seed = 1;
   std::vector<std::string> gains;
-  std::string save_params, udp;
+  std::string save_params, udp, http, token, assets;
   bool json = false, quiet = false;
 };
 
@@ -89,9 +91,9 @@ void run(const StationArgs& a) {
     }
   }
   station::StationOptions so;
-  // A mission or a fixed run goes as fast as the host allows; an open-ended one (an operator
-  // watching) in real time.
-  so.speed = a.speed >= 0.0 ? a.speed : (mission || a.duration > 0.0 ? 0.0 : 1.0);
+  // A mission or a fixed run goes as fast as the host allows; an open-ended one or one with the
+  // dashboard (an operator watching) in real time.
+  so.speed = a.speed >= 0.0 ? a.speed : ((mission || a.duration > 0.0) && a.http.empty() ? 0.0 : 1.0);
   station::Station st(*t, so);
   station::TelemetryLog log(a.log_dir, t->truth().has_value());
   st.set_log(&log);
@@ -100,30 +102,68 @@ void run(const StationArgs& a) {
     relay = std::make_unique<station::UdpRelay>(a.udp);  // std::invalid_argument: exit 2
     st.set_forward([&](const std::uint8_t* f, std::size_t n) { relay->send(f, n); });
   }
-  st.set_on_step([&] {
-    if (relay) {
-      const std::vector<std::uint8_t> in = relay->receive();
-      if (!in.empty()) st.send_raw(in.data(), in.size());
+  station::LiveState live;
+  station::MissionStatus status;
+  if (mission) {
+    status.name = mission->name;
+    status.steps = mission->steps.size();
+  }
+  bool mission_requested = mission && a.http.empty(), mission_stop = false;
+  std::unique_ptr<station::Dashboard> dash;
+  if (!a.http.empty()) {
+    station::DashboardOptions d;
+    const std::size_t colon = a.http.rfind(':');
+    d.host = colon == std::string::npos ? "127.0.0.1" : a.http.substr(0, colon);
+    const std::string port = colon == std::string::npos ? a.http : a.http.substr(colon + 1);
+    char* end = nullptr;
+    const long p = std::strtol(port.c_str(), &end, 10);
+    if (port.empty() || *end != '\0' || p < 0 || p > 65535) throw InputError("--http: '" + a.http + "': expected [HOST:]PORT");
+    d.port = static_cast<int>(p);
+    d.token = a.token;
+    d.assets_dir = a.assets.empty() ? station::default_dashboard_assets() : a.assets;
+    try {
+      dash = std::make_unique<station::Dashboard>(d, [&] { return live.snapshot(); },
+                                                  [&](const nlohmann::json& c) { return live.queue_command(c); });
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("--http: ") + e.what());
     }
-  });
+  }
   stop_requested = false;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   auto say = [&](const std::string& s) {
     if (!a.quiet) fmt::print(stderr, "[{:8.2f} s] {}\n", st.now(), s);
   };
-  say(fmt::format("station on {}; logging to {}", t->describe(), log.csv_path()));
-  if (relay) say(fmt::format("relaying the vehicle's MAVLink to udp:{} (answers come back from port {})", relay->target(), relay->local_port()));
-  auto drain = [&] {
-    for (const std::string& e : st.take_events()) {
+  // Every loop period: the relay's return path, events, the dashboard's state and commands.
+  st.set_on_step([&] {
+    if (relay) {
+      const std::vector<std::uint8_t> in = relay->receive();
+      if (!in.empty()) st.send_raw(in.data(), in.size());
+    }
+    const std::vector<std::string> events = st.take_events();
+    for (const std::string& e : events) {
       say(e);
       log.event(st.now(), e);
     }
-  };
+    if (!dash) return;
+    for (const nlohmann::json& c : live.take_commands()) {
+      if (c.at("action") == "mission") {
+        if (!mission) continue;
+        if (c.at("run").get<bool>()) mission_requested = status.state != "running";
+        else mission_stop = true;
+      } else {
+        log.event(st.now(), station::apply_command(st, c));
+      }
+    }
+    live.update(st, status, events);
+  });
+  say(fmt::format("station on {}; logging to {}", t->describe(), log.csv_path()));
+  if (relay) say(fmt::format("relaying the vehicle's MAVLink to udp:{} (answers come back from port {})", relay->target(), relay->local_port()));
+  if (dash) say("dashboard at " + dash->url());
 
   std::string failure;
   bool completed = !mission;
-  if (!st.run_until([&] { drain(); return st.link().connected || stop_requested; }, 10.0) || stop_requested) {
+  if (!st.run_until([&] { return st.link().connected || stop_requested; }, 10.0) || stop_requested) {
     failure = stop_requested ? "interrupted" : "no HEARTBEAT from the vehicle within 10 s";
   }
   for (const auto& [axis, g] : gains) {
@@ -137,22 +177,35 @@ void run(const StationArgs& a) {
       say(fmt::format("{} = {} confirmed", id, v));
     }
   }
-  station::MissionResult mr;
-  if (failure.empty() && mission) {
+  if (failure.empty() && dash) st.read_all_params(5.0);  // the dashboard shows the gains
+  // Runs the mission now; true when it completed.
+  auto fly = [&] {
+    mission_requested = mission_stop = false;
+    status.state = "running";
+    status.message.clear();
     say(fmt::format("mission '{}': {} steps", mission->name, mission->steps.size()));
-    // The mission's waits step the station; a signal ends them at the next step boundary.
-    mr = station::run_mission(st, *mission);
-    drain();
-    completed = mr.completed;
-    if (!completed) failure = mr.failure;
-    say(completed ? fmt::format("mission completed in {:.1f} s", mr.duration_s) : "mission failed: " + failure);
-  }
-  if (failure.empty() && (a.duration > 0.0 || !mission)) {
+    const station::MissionResult mr = station::run_mission(
+        st, *mission, [&] { return mission_stop || stop_requested; }, [&](std::size_t k) { status.step = k; });
+    status.step = mr.steps_done;
+    status.state = mr.completed ? "completed" : (mission_stop || stop_requested ? "stopped" : "failed");
+    status.message = mr.completed ? fmt::format("completed in {:.1f} s", mr.duration_s) : mr.failure;
+    say(mr.completed ? "mission " + status.message : "mission failed: " + mr.failure);
+    if (!mr.completed) failure = mr.failure;
+    return mr.completed;
+  };
+  if (failure.empty() && mission && !dash) completed = fly();
+  if (failure.empty() && (a.duration > 0.0 || !mission || dash)) {
+    // Open-ended (or for --duration): the dashboard may start and stop the mission meanwhile;
+    // only the last run's outcome counts.
     const double end = a.duration > 0.0 ? st.now() + a.duration : 1e300;
     while (!stop_requested && st.now() < end) {
+      if (mission_requested) {
+        failure.clear();
+        completed = fly();
+      }
       st.step();
-      drain();
     }
+    if (dash && mission && status.state == "idle") failure.clear();  // never started: not a failure
   }
   if (failure.empty() && !a.save_params.empty()) {
     if (!st.read_all_params()) failure = "--save-params: not every parameter came back";
@@ -163,6 +216,7 @@ void run(const StationArgs& a) {
       say(fmt::format("{} parameters saved to {}", j.size(), a.save_params));
     }
   }
+  dash.reset();
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   const station::LinkReport lr = st.link();
@@ -196,7 +250,8 @@ void add_station(CLI::App& app) {
   sub->add_option("--elf", a->elf, "--fil: the firmware ELF (default: the one this build produced)");
   sub->add_option("--port", a->port, "Talk to a vehicle on this serial port (e.g. /dev/ttyUSB0, or a pseudo-terminal)");
   sub->add_option("--baud", a->baud, "--port: baud rate")->default_val(115200);
-  sub->add_option("--mission", a->mission, "Run this mission (TOML) headless; the exit code says whether it completed");
+  sub->add_option("--mission", a->mission,
+                  "Run this mission (TOML): at once, or from the dashboard's Start with --http; the exit code says whether it completed");
   sub->add_option("--log", a->log_dir, "Directory for the logs (a new name each run)")->default_val("logs");
   sub->add_option("--gains", a->gains, "Apply a `microrov tune --json` result (repeatable), confirmed by PARAM_VALUE");
   sub->add_option("--save-params", a->save_params, "Read every parameter back at the end and save them (JSON)");
@@ -206,6 +261,9 @@ void add_station(CLI::App& app) {
   sub->add_option("--seed", a->seed, "--sim/--fil: seed of the sensor noise")->default_val(1);
   sub->add_option("--depth", a->depth, "--sim/--fil: depth where the vehicle starts, m")->default_val(0.5);
   sub->add_option("--udp", a->udp, "Relay the vehicle's MAVLink to [HOST:]PORT for QGroundControl or MAVProxy (e.g. 14550)");
+  sub->add_option("--http", a->http, "Serve the live dashboard on [HOST:]PORT (e.g. 127.0.0.1:8080; another host needs --token)");
+  sub->add_option("--token", a->token, "--http: every request must carry this token (the URL printed has it)");
+  sub->add_option("--assets", a->assets, "--http: the page's directory (default: the one this build installed)");
   sub->add_flag("--json", a->json, "Print a JSON summary (what the log's sidecar holds)");
   sub->add_flag("--quiet", a->quiet, "No progress on stderr");
   sub->callback([a] { run(*a); });

@@ -1,7 +1,10 @@
 // `microrov station` end to end: missions headless with their exit codes, logs that are never
 // overwritten and survive a kill, bad input.
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
 #include <signal.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -168,6 +171,89 @@ TEST(StationCli, BadInputExitsTwoNamingTheCulprit) {
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
+}
+
+}  // namespace
+
+namespace {
+
+// A free TCP port on the loopback (bound, then released for the station).
+int free_port() {
+  const int s = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ::bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t len = sizeof a;
+  ::getsockname(s, reinterpret_cast<sockaddr*>(&a), &len);
+  ::close(s);
+  return ntohs(a.sin_port);
+}
+
+// One HTTP GET on the loopback; returns the status line.
+std::string http_status(int port, const std::string& path) {
+  const int s = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (::connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+    ::close(s);
+    return "";
+  }
+  const std::string req = "GET " + path + " HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n";
+  if (::write(s, req.data(), req.size()) < 0) return "";
+  char buf[256] = {};
+  const ssize_t n = ::read(s, buf, sizeof buf - 1);
+  ::close(s);
+  const std::string r(buf, n > 0 ? static_cast<std::size_t>(n) : 0u);
+  return r.substr(0, r.find("\r\n"));
+}
+
+// The dashboard in Debian's headless Chromium against a live station: the chart fills, a
+// setpoint typed into the page reaches the vehicle, and without the token nothing is served.
+TEST(StationCli, DashboardInHeadlessChromium) {
+  const std::string dir = temp_dir("dash");
+  const int port = free_port();
+  const std::string token = "s3cret-token";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string http = "127.0.0.1:" + std::to_string(port);
+    ::execl(MICROROV_BIN, MICROROV_BIN, "station", "--sim", "--http", http.c_str(), "--token", token.c_str(), "--log",
+            dir.c_str(), "--quiet", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  std::string status;
+  for (int i = 0; i < 200 && status.empty(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    status = http_status(port, "/api/state");
+  }
+  EXPECT_NE(status.find("401"), std::string::npos) << status;
+  EXPECT_NE(http_status(port, "/?token=wrong").find("401"), std::string::npos);
+  EXPECT_NE(http_status(port, "/api/state?token=" + token).find("200"), std::string::npos);
+  // The page drives itself: it posts the setpoint and waits to see it in the vehicle's telemetry.
+  const std::string url = "http://127.0.0.1:" + std::to_string(port) + "/?token=" + token + "&selftest=setpoint&depth=1.3";
+  const std::string dom = dir + "/dom.html";
+  const std::string cmd = "chromium --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --virtual-time-budget=8000 "
+                          "--dump-dom '" + url + "' > " + dom + " 2>/dev/null";
+  const int rc = std::system(cmd.c_str());
+  ::kill(pid, SIGTERM);
+  int wstatus = 0;
+  ::waitpid(pid, &wstatus, 0);
+  ASSERT_EQ(rc, 0) << "chromium failed";
+  const std::string html = slurp(dom);
+  EXPECT_NE(html.find("data-selftest=\"setpoint-ok\""), std::string::npos) << html.substr(0, 400);
+  auto attr = [&](const std::string& name) {
+    const std::size_t at = html.find(name + "=\"");
+    return at == std::string::npos ? -1 : std::stoi(html.substr(at + name.size() + 2));
+  };
+  EXPECT_GT(attr("data-snapshots"), 5);
+  EXPECT_GT(attr("data-chart-points"), 10);
+  // A SIGTERM ends the station cleanly: exit 0 and the sidecar written.
+  ASSERT_TRUE(WIFEXITED(wstatus));
+  EXPECT_EQ(WEXITSTATUS(wstatus), 0);
+  EXPECT_EQ(files_with(dir, ".json").size(), 1u);
 }
 
 }  // namespace

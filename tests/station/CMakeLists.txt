@@ -1,5 +1,5 @@
-add_executable(station_tests station_test.cpp)
-target_link_libraries(station_tests PRIVATE microrov::station microrov::sysid GTest::gtest_main)
+add_executable(station_tests station_test.cpp dashboard_test.cpp)
+target_link_libraries(station_tests PRIVATE microrov::station microrov::sysid PkgConfig::HTTPLIB GTest::gtest_main)
 microrov_warnings(station_tests)
 if(TARGET firmware)
   add_dependencies(station_tests firmware)

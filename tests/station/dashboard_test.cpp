@@ -192,13 +192,26 @@ TEST_F(DashboardTest, BadCommandBodiesGet400) {
 TEST_F(DashboardTest, CommandsMustBeJsonFromThisOrigin) {
   start();
   // What a cross-site form could send without a preflight.
-  auto r = post(R"({"action":"arm"})", "text/plain");
+  for (const char* type : {"text/plain", "application/x-www-form-urlencoded", "application/jsonp"}) {
+    auto r = post(R"({"action":"arm"})", type);
+    ASSERT_TRUE(r) << type;
+    EXPECT_EQ(r->status, 415) << type;
+  }
+  EXPECT_TRUE(station_.commands.empty());
+  auto r = post(R"({"action":"arm"})", "application/json; charset=utf-8");
   ASSERT_TRUE(r);
-  EXPECT_EQ(r->status, 415);
+  EXPECT_EQ(r->status, 200);
+  ASSERT_EQ(station_.commands.size(), 1u);
   r = client_->Post("/api/command", {{"Origin", "http://evil.example"}}, R"({"action":"arm"})", "application/json");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 403);
-  EXPECT_TRUE(station_.commands.empty());
+  EXPECT_EQ(station_.commands.size(), 1u);
+  // The page's own origin, as a browser sends it.
+  const std::string self = "http://127.0.0.1:" + std::to_string(dash_->port());
+  r = client_->Post("/api/command", {{"Origin", self}}, R"({"action":"arm"})", "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  EXPECT_EQ(station_.commands.size(), 2u);
   // DNS rebinding: a foreign name resolving to 127.0.0.1.
   auto s = client_->Get("/api/state", {{"Host", "evil.example:" + std::to_string(dash_->port())}});
   ASSERT_TRUE(s);
