@@ -227,49 +227,91 @@ TEST(StationFil, ScenarioOneMissionOnTheFirmware) {
   EXPECT_GT(d.y.size(), 240u);
 }
 
-// The vehicle at the far end of a pseudo-terminal, as a USB serial adapter would present it.
-TEST(StationSerial, PseudoTerminalCarriesTheLinkAndItsLossIsNoticed) {
-  int master = -1, slave = -1;
-  char name[128];
-  ASSERT_EQ(::openpty(&master, &slave, name, nullptr, nullptr), 0);
-  ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
-  std::atomic<bool> stop{false};
-  std::thread vehicle([&] {
+// A simulated vehicle at the far end of a pseudo-terminal, as a USB serial adapter presents one,
+// keeping real time on its own thread until destroyed (the adapter unplugged).
+class PtyVehicle {
+ public:
+  PtyVehicle() {
+    int slave = -1;
+    char name[128];
+    if (::openpty(&master_, &slave, name, nullptr, nullptr) != 0) throw std::runtime_error("openpty failed");
+    name_ = name;
+    ::fcntl(master_, F_SETFL, ::fcntl(master_, F_GETFL) | O_NONBLOCK);
+    slave_ = slave;  // kept open until the station has its own descriptor
+    thread_ = std::thread([this] { run(); });
+  }
+  ~PtyVehicle() {
+    stop_ = true;
+    thread_.join();
+    if (slave_ >= 0) ::close(slave_);
+    ::close(master_);
+  }
+  const std::string& name() const { return name_; }
+  void release_slave() {
+    ::close(slave_);
+    slave_ = -1;
+  }
+
+ private:
+  void run() {
     SimTransport sim({});
     const auto t0 = std::chrono::steady_clock::now();
-    while (!stop) {
+    while (!stop_) {
       std::uint8_t buf[512];
-      for (ssize_t n; (n = ::read(master, buf, sizeof buf)) > 0;) sim.send(buf, static_cast<std::size_t>(n));
-      // The simulated vehicle keeps real time.
+      for (ssize_t n; (n = ::read(master_, buf, sizeof buf)) > 0;) sim.send(buf, static_cast<std::size_t>(n));
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const std::vector<std::uint8_t> out = sim.advance(std::max(0.0, wall - sim.now_s()));
-      if (!out.empty() && ::write(master, out.data(), out.size()) < 0) break;
+      if (!out.empty() && ::write(master_, out.data(), out.size()) < 0) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
-  });
-  {
-    SerialTransport port(name, 115200);
-    ::close(slave);  // the station holds its own descriptor
-    Station st(port);
-    EXPECT_TRUE(st.run_until([&] { return st.link().connected; }, 5.0)) << name;
-    EXPECT_TRUE(st.apply_param("HV_KP", 430.0f));
-    st.param_request("HV_KP");
-    EXPECT_TRUE(st.run_until([&] { return st.vehicle().params.count("HV_KP") != 0; }, 2.0));
-    st.run_for(1.0);
-    EXPECT_EQ(st.link().crc_errors, 0u);
-    EXPECT_GT(st.link().frames, 40u);  // about 70 a second
-    EXPECT_GT(st.link().latency_samples, 0u);
-    // The far end goes away (an unplugged adapter): the port closes, the link is lost.
-    stop = true;
-    vehicle.join();
-    ::close(master);
-    st.run_for(4.0);
-    EXPECT_FALSE(port.open());
-    EXPECT_FALSE(st.link().connected);
-    EXPECT_EQ(st.link().link_losses, 1);
   }
+  int master_ = -1, slave_ = -1;
+  std::string name_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+TEST(StationSerial, PseudoTerminalCarriesTheLinkAndALostPortIsReopened) {
+  // The station opens a stable device name (as a udev symlink such as /dev/serial/by-id/...),
+  // which points at the first adapter, then at its replacement.
+  const std::string dir = temp_dir("pty");
+  const std::string device = dir + "/ttyVEHICLE";
+  auto first = std::make_unique<PtyVehicle>();
+  fs::create_symlink(first->name(), device);
+  SerialTransport port(device, 115200);
+  first->release_slave();
+  Station st(port);
+  EXPECT_TRUE(st.run_until([&] { return st.link().connected; }, 5.0));
+  EXPECT_TRUE(st.apply_param("HV_KP", 430.0f));
+  st.param_request("HV_KP");
+  EXPECT_TRUE(st.run_until([&] { return st.vehicle().params.count("HV_KP") != 0; }, 2.0));
+  st.run_for(1.0);
+  std::printf("pty link: %llu frames, latency %.1f ms mean, %.1f ms max over %llu replies\n",
+              static_cast<unsigned long long>(st.link().frames), st.link().latency_mean_ms, st.link().latency_max_ms,
+              static_cast<unsigned long long>(st.link().latency_samples));
+  EXPECT_EQ(st.link().crc_errors, 0u);
+  EXPECT_GT(st.link().frames, 40u);  // about 70 a second
+  EXPECT_GT(st.link().latency_samples, 0u);
+  // Unplugged: the port closes and, 3 s without a heartbeat, the link is lost.
+  first.reset();
+  st.run_for(4.0);
+  EXPECT_FALSE(port.open());
+  EXPECT_FALSE(st.link().connected);
+  EXPECT_EQ(st.link().link_losses, 1);
+  // Plugged back (a new pty behind the same name): reopened within a second, link back.
+  PtyVehicle second;
+  fs::remove(device);
+  fs::create_symlink(second.name(), device);
+  EXPECT_TRUE(st.run_until([&] { return st.link().connected; }, 5.0));
+  EXPECT_TRUE(port.open());
+  EXPECT_EQ(port.reopens(), 1);
+  EXPECT_TRUE(st.apply_param("HV_KP", 440.0f)) << "a fresh vehicle answers";
+  bool back = false;
+  for (const std::string& e : st.take_events()) back = back || e == "link back";
+  EXPECT_TRUE(back);
   EXPECT_THROW(SerialTransport("/nonexistent/tty", 115200), std::runtime_error);
-  EXPECT_THROW(SerialTransport(name, 12345), std::runtime_error);
+  EXPECT_THROW(SerialTransport(device, 12345), std::runtime_error);
+  EXPECT_THROW(SerialTransport(dir, 115200), std::runtime_error);  // a directory
 }
 
 TEST(Mission, BadFilesAreRefusedWithTheirLine) {
