@@ -57,4 +57,7 @@ if(MICROROV_BUILD_TESTS)
   # tests): 20 emulated seconds of each scenario.
   add_test(NAME firmware.BudgetWithCycles
            COMMAND bash ${PROJECT_SOURCE_DIR}/bench/firmware_budget.sh ${CMAKE_BINARY_DIR} ${fw_elf})
+  # Under LeakSanitizer: simavr keeps its symbol table and IRQ names until exit (tests/fil).
+  set_tests_properties(firmware.BudgetWithCycles PROPERTIES
+                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/fil/lsan.supp:print_suppressions=0")
 endif()

@@ -130,7 +130,7 @@ void TelemetryLog::flush_tlog() {
 
 void TelemetryLog::event(double t, const std::string& what) { events_.push_back({{"t", t}, {"event", what}}); }
 
-void TelemetryLog::close(const nlohmann::json& metadata) {
+nlohmann::json TelemetryLog::close(const nlohmann::json& metadata) {
   flush_tlog();
   nlohmann::json j = metadata;
   j["files"] = files_;
@@ -140,6 +140,7 @@ void TelemetryLog::close(const nlohmann::json& metadata) {
   if (csv_) std::fclose(csv_);
   if (tlog_) std::fclose(tlog_);
   csv_ = tlog_ = nullptr;
+  return j;
 }
 
 }  // namespace microrov::station

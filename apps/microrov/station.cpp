@@ -228,9 +228,9 @@ void run(const StationArgs& a) {
                          {"failure", failure},
                          {"link", link_json(lr)},
                          {"duration_s", st.now()}};
-  log.close(meta);
+  const nlohmann::json written = log.close(meta);
   if (a.json) {
-    std::cout << meta.dump(2) << "\n";
+    std::cout << written.dump(2) << "\n";
   } else if (!a.quiet) {
     fmt::print("link: {} frames received, {} lost, {} CRC errors, {} bytes dropped, {} sent; latency {:.1f} ms mean, {:.1f} ms max ({} replies); {} link losses\n",
                lr.frames, lr.lost, lr.crc_errors, lr.bytes_dropped, lr.sent, lr.latency_mean_ms, lr.latency_max_ms,

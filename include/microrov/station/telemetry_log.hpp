@@ -34,8 +34,9 @@ class TelemetryLog {
   void sample(const VehicleState& v, const std::optional<vehicle::Truth>& truth);
   void raw(const std::uint8_t* frame, std::size_t n);  // one MAVLink frame, sent or received
   void event(double t, const std::string& what);
-  // Writes STEM.json (atomically) with this metadata plus the files and events; closes.
-  void close(const nlohmann::json& metadata);
+  // Writes STEM.json (atomically) with this metadata plus the files and events; closes; returns
+  // what it wrote.
+  nlohmann::json close(const nlohmann::json& metadata);
 
   const std::string& csv_path() const { return csv_path_; }
   const std::string& tlog_path() const { return tlog_path_; }
