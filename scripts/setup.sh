@@ -12,8 +12,13 @@ packages=(
   gnuplot-nox   # the report's figures
   chromium      # the end-to-end test renders the HTML report headless
   clang libclang-rt-14-dev   # libFuzzer for the MAVLink decoder's fuzz test
-  libcpp-httplib-dev nodejs npm   # the station's dashboard (uPlot from npm) and the MAVLink interop test
+  libcpp-httplib-dev   # the station's dashboard
 )
+# Node.js and npm (uPlot for the dashboard, node-mavlink for the interop test): a machine that
+# has them from elsewhere (e.g. NodeSource) keeps them; Debian's would conflict.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
