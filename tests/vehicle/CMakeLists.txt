@@ -4,7 +4,8 @@ add_executable(vehicle_tests
   dynamics_test.cpp
   scenario_metrics_test.cpp
   scenario_test.cpp
-  simulator_test.cpp)
+  simulator_test.cpp
+  turbidity_test.cpp)
 target_link_libraries(vehicle_tests PRIVATE microrov::vehicle GTest::gtest_main)
 microrov_warnings(vehicle_tests)
 gtest_discover_tests(vehicle_tests DISCOVERY_TIMEOUT 60)
