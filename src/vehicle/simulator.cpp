@@ -14,7 +14,10 @@ State axpy(const State& x, double h, const State& d) {
           x.tether + h * d.tether,
           x.thrust_vertical + h * d.thrust_vertical,
           x.thrust_left + h * d.thrust_left,
-          x.thrust_right + h * d.thrust_right};
+          x.thrust_right + h * d.thrust_right,
+          x.u + h * d.u,
+          x.north + h * d.north,
+          x.east + h * d.east};
 }
 }  // namespace
 
@@ -45,6 +48,9 @@ void Simulator::step(double h) {
   next.thrust_vertical += h / 6 * (k1.thrust_vertical + 2 * k2.thrust_vertical + 2 * k3.thrust_vertical + k4.thrust_vertical);
   next.thrust_left += h / 6 * (k1.thrust_left + 2 * k2.thrust_left + 2 * k3.thrust_left + k4.thrust_left);
   next.thrust_right += h / 6 * (k1.thrust_right + 2 * k2.thrust_right + 2 * k3.thrust_right + k4.thrust_right);
+  next.u += h / 6 * (k1.u + 2 * k2.u + 2 * k3.u + k4.u);
+  next.north += h / 6 * (k1.north + 2 * k2.north + 2 * k3.north + k4.north);
+  next.east += h / 6 * (k1.east + 2 * k2.east + 2 * k3.east + k4.east);
   apply_surface(next);
   x_ = next;
 }
@@ -75,7 +81,7 @@ Measurement Simulator::measure() {
 }
 
 Truth Simulator::truth() const {
-  return {x_.z, x_.w, x_.psi, x_.r, x_.thrust_vertical, x_.thrust_left, x_.thrust_right};
+  return {x_.z, x_.w, x_.psi, x_.r, x_.thrust_vertical, x_.thrust_left, x_.thrust_right, x_.u, x_.north, x_.east};
 }
 
 }  // namespace microrov::vehicle

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "microrov/vehicle/config.hpp"
 
 namespace microrov::vehicle {
@@ -83,6 +85,34 @@ TEST(Dynamics, SurfaceStopsTheAscent) {
   apply_surface(x);
   EXPECT_EQ(x.z, 0.0);
   EXPECT_EQ(x.w, 0.0);
+}
+
+}  // namespace
+}  // namespace microrov::vehicle
+
+namespace microrov::vehicle {
+namespace {
+
+// Surge: the rear pair's common mode against the frame's drag and the paid-out tether's; the
+// track follows the heading.
+TEST(Dynamics, SurgeIsTheCommonModeThrustAgainstDragAndTheTrackFollowsTheHeading) {
+  const VehicleParams& p = default_params();
+  State x = trim(p, 1.0).state;
+  x.u = 0.2;
+  x.psi = 0.6;
+  x.north = 3.0;
+  x.east = -4.0;  // 5 m out, 1 m down: 6 m of tether
+  x.thrust_left = 0.15;
+  x.thrust_right = 0.25;
+  const State d = derivative(p, x, mix(0.0, 0.0));
+  const double drag = p.surge_linear_drag_n_s_per_m * 0.2 +
+                      (p.surge_quadratic_drag_n_s2_per_m2 + p.tether_surge_drag_n_s2_per_m3 * 6.0) * 0.04;
+  EXPECT_NEAR(d.u, (0.4 - drag) / (p.mass_kg + p.surge_added_mass_kg), 1e-12);
+  EXPECT_NEAR(d.north, 0.2 * std::cos(0.6), 1e-15);
+  EXPECT_NEAR(d.east, 0.2 * std::sin(0.6), 1e-15);
+  // A yaw-holding trim has no common mode: no surge.
+  const Trim h = trim_holding_yaw(p, 1.0, 0.3);
+  EXPECT_NEAR(derivative(p, h.state, mix(h.u_heave, h.u_yaw)).u, 0.0, 1e-12);
 }
 
 }  // namespace

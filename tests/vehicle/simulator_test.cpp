@@ -106,3 +106,45 @@ TEST(Sensors, DisabledSensorsReturnTheTruth) {
 
 }  // namespace
 }  // namespace microrov::vehicle
+
+namespace microrov::vehicle {
+namespace {
+
+// Half common-mode command on the rear pair: the documented 0.25 m/s cruise, from the drag
+// balance 2 T = Xu u + (Xuu + k L) u^2 (tether drag off, so that it is one number), and the
+// distance run is the integral of the speed.
+TEST(Simulator, HalfCommonModeCruisesAtTheDragBalance) {
+  VehicleParams p = ideal();
+  p.tether_surge_drag_n_s2_per_m3 = 0.0;
+  Simulator sim(p, 1);
+  const Commands hold = sim.settle(1.0, 0.0);
+  sim.set_commands({hold.vertical, hold.left + 150.0, hold.right + 150.0});
+  double run = 0.0;
+  for (int i = 0; i < 40000; ++i) {  // 40 s
+    sim.step(p.internal_step_s);
+    run += sim.state().u * p.internal_step_s;
+  }
+  const double t = static_thrust(p.rear, hold.left + 150.0) + static_thrust(p.rear, hold.right + 150.0);
+  const double a = p.surge_quadratic_drag_n_s2_per_m2, b = p.surge_linear_drag_n_s_per_m;
+  const double u_ss = (-b + std::sqrt(b * b + 4 * a * t)) / (2 * a);
+  EXPECT_NEAR(sim.state().u, u_ss, 1e-6);
+  EXPECT_NEAR(u_ss, 0.25, 0.01);
+  // The heading moved a little (the common mode does not change the yaw balance, the vertical
+  // thruster's reaction does), so the straight-line distance is at most the run.
+  const double dist = std::hypot(sim.state().north, sim.state().east);
+  EXPECT_LE(dist, run + 1e-9);
+  EXPECT_GT(dist, 0.95 * run);
+  const Truth tr = sim.truth();
+  EXPECT_EQ(tr.north_m, sim.state().north);
+  EXPECT_EQ(tr.surge_m_s, sim.state().u);
+  // With the tether's drag the vehicle slows as it pays out.
+  VehicleParams q = ideal();
+  Simulator slow(q, 1);
+  const Commands h2 = slow.settle(1.0, 0.0);
+  slow.set_commands({h2.vertical, h2.left + 150.0, h2.right + 150.0});
+  slow.advance(40.0);
+  EXPECT_LT(slow.state().u, u_ss - 0.01);
+}
+
+}  // namespace
+}  // namespace microrov::vehicle

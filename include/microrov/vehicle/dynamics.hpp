@@ -16,6 +16,10 @@ struct State {
   double thrust_vertical = 0.0;  // N, after the thruster lag (positive pushes down)
   double thrust_left = 0.0;      // N, rear left (positive forward)
   double thrust_right = 0.0;     // N, rear right
+  // Surge and the planar track (decoupled from heave and yaw in this model; docs/vehicle-model.md).
+  double u = 0.0;      // surge velocity, m/s (body x, forward)
+  double north = 0.0;  // m from the launch point
+  double east = 0.0;   // m
 };
 
 // Commands to each thruster in the paper's input units.

@@ -51,11 +51,17 @@ struct VehicleParams {
   double thruster_reaction_m = 0.0;             // vertical thruster's reaction torque per newton
   double thruster_spin_up_reaction_m_s = 0.0;   // reaction of its rotor's acceleration, per N/s of thrust rate
 
+  // Surge (body x forward): the rear pair's common-mode thrust against drag.
+  double surge_added_mass_kg = 0.0;
+  double surge_linear_drag_n_s_per_m = 0.0;
+  double surge_quadratic_drag_n_s2_per_m2 = 0.0;
+
   // Tether.
   double tether_twist_stiffness_n_m_per_rad = 0.0;  // wound-up twist resists yaw (eq 17)
   double tether_depth_stiffness_n_per_m = 0.0;      // weight of tether paid out, per metre of depth
   double tether_depth_lag_s = 0.0;                  // the hanging tether settles with this lag
   double tether_quadratic_drag_n_s2_per_m3 = 0.0;   // heave drag per metre of tether paid out
+  double tether_surge_drag_n_s2_per_m3 = 0.0;       // surge drag per metre paid out (depth + horizontal range)
 
   ThrusterParams vertical;
   ThrusterParams rear;  // each of the two rear thrusters

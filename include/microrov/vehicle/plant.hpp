@@ -22,6 +22,9 @@ struct Truth {
   double thrust_vertical_n = 0.0;
   double thrust_left_n = 0.0;
   double thrust_right_n = 0.0;
+  double surge_m_s = 0.0;  // the planar track (the nonlinear simulator; 0 for the linear plant)
+  double north_m = 0.0;
+  double east_m = 0.0;
 };
 
 class Plant {
