@@ -15,6 +15,7 @@ endif()
 set(MICROROV_FIL_ELF ${MICROROV_FIL_ELF} PARENT_SCOPE)
 
 add_library(microrov_fil
+  analog_input.cpp
   cycle_probe.cpp
   emulator.cpp
   ground_station.cpp

@@ -16,24 +16,34 @@ Rig::Rig(const RigOptions& opt)
       cycles_(emu_),
       ms5837_(emu_),
       mpu_(emu_),
+      adc0_(emu_, 0),
+      water_(opt.water, opt.seed),
+      turbidity_(opt.turbidity_sensor, opt.seed + 0x7475726262ull),
       cycles_per_step_(static_cast<std::uint64_t>(std::llround(params_.internal_step_s * cpu_hz))) {}
 
 double Rig::pressure_mbar(double depth_m) const {
   return opt_.surface_pressure_mbar + opt_.water_density_kg_m3 * opt_.gravity_m_s2 * depth_m / 100.0;
 }
 
-void Rig::hold() {
+// The sensors' latest samples into the emulated chips, and the turbidity sensor's output at
+// the vehicle's true position into ADC0.
+void Rig::serve_sensors() {
   const vehicle::Measurement m = sim_.measure();
   ms5837_.set_conditions(pressure_mbar(m.depth_m), opt_.water_temperature_c);
   mpu_.set_yaw_rate(m.yaw_rate_rad_s);
+  const vehicle::State& x = sim_.state();
+  turbidity_.sample(water_.ntu(x.north, x.east, x.z), params_.internal_step_s);
+  adc0_.set_volts(forced_turbidity_v_ ? *forced_turbidity_v_ : turbidity_.volts());
+}
+
+void Rig::hold() {
+  serve_sensors();
   commands_ = outputs_.commands();
   emu_.run_for(cycles_per_step_);
 }
 
 void Rig::step() {
-  const vehicle::Measurement m = sim_.measure();
-  ms5837_.set_conditions(pressure_mbar(m.depth_m), opt_.water_temperature_c);
-  mpu_.set_yaw_rate(m.yaw_rate_rad_s);
+  serve_sensors();
   // Commands as the firmware left them at the end of the previous step, held for this one.
   commands_ = outputs_.commands();
   sim_.set_commands(commands_);

@@ -10,12 +10,13 @@ if(NOT MICROROV_AVR_GXX OR NOT MICROROV_AVR_OBJCOPY OR NOT MICROROV_AVR_SIZE)
 endif()
 
 set(fw_sources main.cpp avr/uart.cpp avr/twi.cpp avr/pwm.cpp avr/tick.cpp avr/system.cpp avr/eeprom.cpp
-               avr/sensors.cpp)
+               avr/sensors.cpp avr/adc.cpp)
 # -mcall-prologues, -mstrict-X and a low inline limit are worth about 2 KB of flash here; the
-# three -fno-* loop and wide-type passes another 200 B (GCC 5's -Os unrolls and splits for speed).
+# -fno-* passes another 330 B (GCC 5's -Os unrolls, splits and threads jumps for speed), for
+# about 60 cycles of the control step.
 set(fw_flags -mmcu=atmega328p -DF_CPU=16000000UL -Os -std=gnu++14 -fno-exceptions -fno-rtti
              -ffunction-sections -fdata-sections -mcall-prologues -mstrict-X -finline-limit=3
-             -fno-move-loop-invariants -fno-tree-loop-ivcanon -fno-split-wide-types
+             -fno-move-loop-invariants -fno-tree-loop-ivcanon -fno-split-wide-types -fno-tree-dominator-opts
              -Wall -Wextra -Werror
              -I${PROJECT_SOURCE_DIR}/include -I${CMAKE_CURRENT_SOURCE_DIR})
 file(GLOB fw_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/logic/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/avr/*.hpp

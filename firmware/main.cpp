@@ -71,6 +71,7 @@ int main() {
   vehicle.begin(&hal::uart_write, cause);
   hal::uart_init();
   hal::twi_init();
+  hal::adc_init();
   hal::tick_init(vehicle.loop_period_ms());
   sei();
   const hal::SensorStart ds = hal::depth_sensor_begin();
@@ -100,6 +101,7 @@ int main() {
       uint32_t d1 = 0, d2 = 0;
       if (hal::depth_sensor_poll(dok, r, d1, d2)) vehicle.depth_sample(dok, r, d1, d2);
     }
+    vehicle.turbidity_sample(hal::adc_read());
     hal::marker(true);  // the control step: supervisor, mode logic, MimoController, mixing
     const Thrust u = vehicle.step(now);
     hal::marker(false);

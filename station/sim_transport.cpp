@@ -21,10 +21,13 @@ constexpr std::int32_t water_temp_centi_c = 1500;
 }  // namespace
 
 struct SimTransport::Impl {
-  explicit Impl(const SimTransportOptions& o) : opt(o), sim(o.params, o.seed) {}
+  explicit Impl(const SimTransportOptions& o)
+      : opt(o), sim(o.params, o.seed), water(o.water, o.seed), turbidity(o.turbidity_sensor, o.seed + 0x7475726262ull) {}
 
   SimTransportOptions opt;
   vehicle::Simulator sim;
+  vehicle::TurbidityField water;
+  vehicle::TurbiditySensor turbidity;
   fw::Vehicle fw;
   link::Decoder rx;  // the vehicle's side of the link
   std::vector<std::uint8_t> tx;
@@ -42,6 +45,9 @@ struct SimTransport::Impl {
     const double mbar = surface_mbar + rho * g * m.depth_m / 100.0;
     const fw::ms5837::Reading r{water_temp_centi_c, static_cast<std::int32_t>(std::lround(mbar * 10.0))};
     fw.depth_sample(true, r, 1, 1);
+    const vehicle::State& x = sim.state();
+    fw.turbidity_sample(static_cast<std::uint16_t>(
+        turbidity.sample(water.ntu(x.north, x.east, x.z), fw.loop_period_ms() * 1e-3)));
     const fw::Thrust u = fw.step(now_ms);
     sim.set_commands({u.vertical, u.left, u.right});
     fw.send_telemetry(now_ms);

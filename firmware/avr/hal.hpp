@@ -42,6 +42,10 @@ void marker_init();
 void marker(bool on);
 void delay_ms(uint16_t ms);
 
+// adc.cpp: the turbidity sensor on ADC0 (PC0) against AVcc (5 V); one conversion, 0..1023.
+void adc_init();
+uint16_t adc_read();
+
 // eeprom.cpp
 void eeprom_read(uint16_t addr, uint8_t* data, uint16_t n);
 

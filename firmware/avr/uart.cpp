@@ -11,7 +11,7 @@ namespace microrov {
 namespace fw {
 namespace hal {
 namespace {
-constexpr uint8_t rx_size = 64;   // powers of two: the index masks are cheap
+constexpr uint8_t rx_size = 128;  // powers of two: the index masks are cheap; 11 ms at 115200 baud
 constexpr uint8_t tx_size = 128;  // three telemetry frames
 volatile uint8_t rx_buf[rx_size];
 volatile uint8_t rx_head, rx_tail, rx_overruns;

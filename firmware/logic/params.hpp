@@ -41,6 +41,8 @@ enum Param : uint8_t {
   p_exp_step_s,
   p_exp_dur_s,
   p_exp_seed,
+  p_turb_ntu_v,
+  p_turb_ofs_v,
   param_count
 };
 
@@ -56,7 +58,7 @@ struct ParamInfo {
 static const char param_names[] FW_FLASH =
     "HV_KP\0HV_KI\0YAW_KP\0YAW_KI\0VERT_MAX\0REAR_MAX\0HV_FF\0CTRL_RATE_HZ\0TLM_HZ\0"
     "LINK_TMO_MS\0DEPTH_MAX_M\0ASCEND_CMD\0P_SURF_MBAR\0WATER_RHO\0GYRO_STILL\0EXP_PROFILE\0EXP_AXIS\0"
-    "EXP_AMP\0EXP_STEP_S\0EXP_DUR_S\0EXP_SEED";
+    "EXP_AMP\0EXP_STEP_S\0EXP_DUR_S\0EXP_SEED\0TURB_NTU_V\0TURB_OFS_V";
 
 // Gains: the paper's MPA heave gains (400, 104) and its yaw gains (270, 65), command units per m
 // and per rad. Limits: the thrusters' command ranges (data/vehicle/microrov.toml).
@@ -82,6 +84,8 @@ static const ParamInfo param_table[param_count] FW_FLASH = {
     {1.0f, 0.02f, 60.0f, 0},       // EXP_STEP_S, s: multistep hold time, PRBS clock period
     {60.0f, 1.0f, 600.0f, 0},      // EXP_DUR_S, s
     {1.0f, 1.0f, 65535.0f, 1},     // EXP_SEED
+    {25.0f, 0.1f, 1000.0f, 0},     // TURB_NTU_V: turbidity sensor calibration, NTU per volt
+    {0.1f, -1.0f, 5.0f, 0},        // TURB_OFS_V: its output at 0 NTU, V
 };
 
 inline ParamInfo param_info(uint8_t i) {
@@ -99,7 +103,7 @@ inline void param_name(uint8_t i, char (&out)[16]) {
 }
 
 constexpr uint16_t param_magic = 0x524D;
-constexpr uint8_t param_version = 1;
+constexpr uint8_t param_version = 2;  // 2: the turbidity calibration added
 constexpr uint16_t param_image_size = 4 + 4 * param_count + 2;
 
 enum class SetResult : uint8_t { accepted, unknown, rejected };

@@ -11,6 +11,7 @@
 
 #include <stdint.h>
 
+#include "microrov/control/float_ops.hpp"
 #include "microrov/link/messages.hpp"
 
 namespace microrov {
@@ -125,7 +126,7 @@ class Supervisor {
     gyro_was_ok_ = !gyro_fault;
     if (mode_ == Mode::disarmed || depth_fault) {
       ascending_ = false;
-    } else if (!ascending_ && depth > max_depth) {
+    } else if (!ascending_ && control::greater_than_nonnegative(depth, max_depth)) {  // DEPTH_MAX_M >= 0.2
       ascending_ = true;
       ev |= ev_depth_limit;
     } else if (ascending_ && depth < max_depth - depth_limit_hysteresis_m) {

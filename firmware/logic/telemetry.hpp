@@ -37,12 +37,16 @@ class TelemetryScheduler {
     slow_ = static_cast<uint8_t>(div_ / 2);
   }
 
-  // Marks the streams due at this tick.
+  // Marks the streams due at this tick. The controller's frames (about 180 bytes) go half a
+  // fast period after ATTITUDE and LOCAL_POSITION_NED, so that no tick's burst is much over the
+  // 128-byte transmit ring: a full ring makes the main loop wait, and meanwhile the receive ring
+  // must hold what the station sends.
   void tick() {
     if (++fast_ >= div_) {
       fast_ = 0;
-      pending_ |= s_attitude | s_position | s_ctrl;
+      pending_ |= s_attitude | s_position;
     }
+    if (fast_ == div_ / 2) pending_ |= s_ctrl;
     if (++slow_ >= loop_hz_) {
       slow_ = 0;
       pending_ |= s_heartbeat | s_flags;
@@ -69,8 +73,8 @@ class TelemetryScheduler {
 };
 
 // NAMED_VALUE_FLOAT names, NUL-separated, in Named order.
-enum Named : uint8_t { nv_flags, nv_reset, nv_u_heave, nv_u_yaw, nv_depth_sp, nv_yaw_sp };
-static const char named_names[] FW_FLASH = "flags\0reset\0u_heave\0u_yaw\0depth_sp\0yaw_sp";
+enum Named : uint8_t { nv_flags, nv_reset, nv_u_heave, nv_u_yaw, nv_depth_sp, nv_yaw_sp, nv_turb };
+static const char named_names[] FW_FLASH = "flags\0reset\0u_heave\0u_yaw\0depth_sp\0yaw_sp\0turb";
 
 // STATUSTEXT messages, kept in flash; the queue holds their numbers.
 enum Text : uint8_t {

@@ -43,7 +43,13 @@ enum Flag : uint16_t {
   flag_bias_valid = 1 << 7,        // a gyro bias has been estimated
   flag_prom_crc_bad = 1 << 8,
   flag_link_ok = 1 << 9,           // a ground-station heartbeat within LINK_TMO_MS
+  flag_turb_rail = 1 << 10,        // the turbidity sensor's output at a rail: no "turb" sent
 };
+
+// The turbidity sensor's ADC: 16 readings make one oversampled value; a reading within a count
+// of either rail marks the window (a stuck, shorted or saturated sensor).
+constexpr uint8_t turb_window = 16;
+constexpr uint16_t turb_rail_low = 1, turb_rail_high = 1022;
 
 // Reset causes as MCUSR holds them (PORF, EXTRF, BORF, WDRF).
 enum ResetCause : uint8_t { reset_power = 1, reset_external = 2, reset_brownout = 4, reset_watchdog = 8 };
@@ -108,6 +114,19 @@ class Vehicle {
     heading_.update(raw, ts_, !sup_.armed(), still_counts_);
   }
   void gyro_sensor_dead() { gyro_health_.kill(); }
+  // One ADC reading (0..1023 of 5 V) of the turbidity sensor's output.
+  void turbidity_sample(uint16_t counts) {
+    turb_sum_ += counts;
+    if (counts <= turb_rail_low || counts >= turb_rail_high) turb_window_rail_ = true;
+    if (++turb_n_ < turb_window) return;
+    turb_at_rail_ = turb_window_rail_;
+    turb_ntu_ = (static_cast<float>(turb_sum_) * (5.0f / (1023.0f * turb_window)) - params_[p_turb_ofs_v]) * params_[p_turb_ntu_v];
+    turb_valid_ = true;
+    turb_sum_ = 0;
+    turb_n_ = 0;
+    turb_window_rail_ = false;
+  }
+  float turbidity() const { return turb_ntu_; }
 
   // ---- received frames ----
   void on_frame(const link::Frame& f, uint32_t now_ms);
@@ -231,6 +250,12 @@ class Vehicle {
   bool have_depth_sp_ = false;  // a setpoint arrived since the last disarm
   bool have_yaw_sp_ = false;
   bool reboot_ = false;
+  bool turb_valid_ = false;  // a whole window seen
+  bool turb_at_rail_ = false;
+  bool turb_window_rail_ = false;
+  uint8_t turb_n_ = 0;
+  uint16_t turb_sum_ = 0;
+  float turb_ntu_ = 0.0f;
 
   // Built by begin() (placement new): a member constructed with the object would cost the
   // AVR a second, throw-away construction in the static initialiser.
@@ -289,6 +314,7 @@ inline uint16_t Vehicle::flags(uint32_t now_ms) const {
   if (sup_.ascending()) f |= flag_ascending;
   if (heading_.bias_valid()) f |= flag_bias_valid;
   if (sup_.link_ok(now_ms, hb_timeout_ms())) f |= flag_link_ok;
+  if (turb_at_rail_) f |= flag_turb_rail;
   return f;
 }
 
@@ -522,6 +548,7 @@ inline void Vehicle::send_telemetry(uint32_t now_ms) {
         send_named(nv_u_yaw, mimo().u_yaw(), now_ms);
         send_named(nv_depth_sp, depth_sp_, now_ms);
         send_named(nv_yaw_sp, yaw_sp_, now_ms);
+        if (turb_valid_ && !turb_at_rail_) send_named(nv_turb, turb_ntu_, now_ms);
         break;
       }
       default:

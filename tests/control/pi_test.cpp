@@ -125,3 +125,44 @@ TEST(Pi, LeanBuildEqualsTheFullOneForAClampedPi) {
 
 }  // namespace
 }  // namespace microrov::control
+
+namespace microrov::control {
+namespace {
+
+// Symmetric limits take the one-comparison path: the same outputs, saturation and anti-windup as
+// the general path, for both signs and at the limits themselves.
+TEST(Pi, SymmetricLimitsGiveTheSameLoopAsTheGeneralPath) {
+  PiConfig<double> sym;
+  sym.kp = 50.0;
+  sym.ki = 20.0;
+  sym.ts = 0.02;
+  sym.out_min = -10.0;
+  sym.out_max = 10.0;
+  PiConfig<double> asym = sym;
+  asym.out_min = -10.0 - 1e-12;  // not symmetric: the general path
+  Pi<double> a(sym), b(asym);
+  for (int k = 0; k < 400; ++k) {
+    const double sp = (k / 50) % 2 == 0 ? 0.5 : -0.5;  // saturates both ways
+    const double y = 0.002 * (k % 40);
+    const double ua = a.update(sp, y), ub = b.update(sp, y);
+    ASSERT_NEAR(ua, ub, 1e-9) << k;
+    ASSERT_EQ(a.saturated(), b.saturated()) << k;
+    ASSERT_NEAR(a.integrator(), b.integrator(), 1e-9) << k;
+  }
+  Pi<double> edge(sym);
+  EXPECT_EQ(edge.update(0.2, 0.0), 10.0);  // exactly at the limit: not saturated
+  EXPECT_FALSE(edge.saturated());
+  EXPECT_EQ(edge.update(-1.0, 0.0), -10.0);
+  EXPECT_TRUE(edge.saturated());
+}
+
+TEST(FloatOps, GreaterThanANonNegativeFloatByItsBits) {
+  for (float b : {0.0f, 0.2f, 5.0f, 30.0f})
+    for (float a : {-100.0f, -1.0f, -0.0f, 0.0f, 0.1999f, 0.2f, 0.2001f, 4.9f, 5.0f, 5.1f, 1e6f})
+      EXPECT_EQ(greater_than_nonnegative(a, b), a > b) << a << " > " << b;
+  EXPECT_TRUE(is_zero(-0.0f));
+  EXPECT_FALSE(is_zero(1e-30f));
+}
+
+}  // namespace
+}  // namespace microrov::control

@@ -397,5 +397,32 @@ TEST(FirmwareInTheLoop, PrbsExperimentPlaysOnTheVerticalThrusterAndEnds) {
   EXPECT_TRUE(s.gs.view().heartbeat->armed());
 }
 
+// The turbidity sensor on ADC0, fed from the field at the vehicle's position: the firmware's
+// oversampled, calibrated value matches the field within the sensor's noise; a sensor stuck at a
+// rail is flagged and its number withheld.
+TEST(FirmwareTelemetry, TurbidityFromTheFieldAndARailIsFlagged) {
+  Session s;
+  s.rig.settle(1.0, 0.0);
+  s.run(3.0);  // the sensor's lag and a few oversampling windows
+  const vehicle::State& x = s.rig.simulator().state();
+  const double truth = s.rig.water().ntu(x.north, x.east, x.z);
+  ASSERT_EQ(s.gs.view().named.count("turb"), 1u) << "no turbidity in the telemetry";
+  const double reported = s.gs.view().named.at("turb");
+  std::printf("turbidity at %.2f m: field %.2f NTU, firmware %.2f NTU\n", x.z, truth, reported);
+  // 16 readings of 4 mV noise: 1 mV; a count is 4.9 mV = 0.12 NTU at 25 NTU/V.
+  EXPECT_NEAR(reported, truth, 0.3);
+  EXPECT_FALSE(s.flag(1u << 10));
+  s.rig.force_turbidity_volts(5.0);  // stuck at the supply rail
+  s.run(1.0);
+  s.gs.view().named.erase("turb");
+  EXPECT_TRUE(s.flag(1u << 10)) << "the turbidity-rail flag";
+  s.run(1.0);
+  EXPECT_EQ(s.gs.view().named.count("turb"), 0u) << "a number from a sensor at its rail";
+  s.rig.force_turbidity_volts(std::nullopt);
+  s.run(2.0);
+  EXPECT_FALSE(s.flag(1u << 10));
+  EXPECT_EQ(s.gs.view().named.count("turb"), 1u);
+}
+
 }  // namespace
 }  // namespace microrov::fil

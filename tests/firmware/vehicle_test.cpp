@@ -534,19 +534,23 @@ TEST(Vehicle, ServoOutputRawIs1500PlusTheCommands) {
   r.setpoint(1.2f, 0.3f);
   r.run(200);
   r.seen();
-  const fw::Thrust u = r.tick();
-  r.run(200);  // the next ctrl telemetry carries this tick's or a later output: compare the last
-  const Seen s = r.seen();
-  ASSERT_FALSE(s.servo.empty());
-  const mlink::ServoOutputRaw& o = s.servo.back();
-  const fw::Thrust& now = r.v.thrust();
-  EXPECT_EQ(o.servo_raw[0], 1500 + static_cast<int>(now.vertical));
-  EXPECT_EQ(o.servo_raw[1], 1500 + static_cast<int>(now.left));
-  EXPECT_EQ(o.servo_raw[2], 1500 + static_cast<int>(now.right));
-  EXPECT_NE(o.servo_raw[0], 1500);  // the loops are working
-  EXPECT_GT(u.left, 0.0f);         // turning right to 0.3 rad
-  EXPECT_EQ(o.servo_raw[3], 0);
-  EXPECT_EQ(o.time_usec % 1000u, 0u);
+  // Tick by tick: a SERVO_OUTPUT_RAW carries the commands of the tick that sent it.
+  int checked = 0;
+  for (int k = 0; k < 20; ++k) {
+    const fw::Thrust u = r.tick();
+    const Seen s = r.seen();
+    if (s.servo.empty()) continue;
+    const mlink::ServoOutputRaw& o = s.servo.back();
+    EXPECT_EQ(o.servo_raw[0], 1500 + static_cast<int>(u.vertical));
+    EXPECT_EQ(o.servo_raw[1], 1500 + static_cast<int>(u.left));
+    EXPECT_EQ(o.servo_raw[2], 1500 + static_cast<int>(u.right));
+    EXPECT_NE(o.servo_raw[0], 1500);  // the loops are working
+    EXPECT_GT(u.left, 0.0f);          // turning right to 0.3 rad
+    EXPECT_EQ(o.servo_raw[3], 0);
+    EXPECT_EQ(o.time_usec, (r.now - r.v.loop_period_ms()) * 1000u);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 4);  // TLM_HZ 10 of the 50 Hz ticks
 }
 
 TEST(Vehicle, RebootOnlyWhenDisarmedAndOnlyForParam1One) {
@@ -583,6 +587,66 @@ TEST(Vehicle, PositionTelemetryKeepsAUniformStep) {
   }
   EXPECT_GE(s.heartbeats.size(), 9u);
   EXPECT_GE(s.flags.size(), 9u);
+}
+
+}  // namespace
+
+namespace {
+
+// The turbidity sensor: 16 ADC readings make one value, calibrated by TURB_NTU_V and TURB_OFS_V
+// (EEPROM parameters); a window with a reading at a rail is flagged and sends no number.
+TEST(Vehicle, TurbidityOversamplesCalibratesAndFlagsARail) {
+  Rig r;
+  r.run(100);
+  auto feed = [&](uint16_t counts) {
+    for (int k = 0; k < fw::turb_window; ++k) r.v.turbidity_sample(counts);
+  };
+  feed(430);  // 2.1017 V
+  const float expected = (430.0f * 5.0f / 1023.0f - 0.1f) * 25.0f;
+  EXPECT_NEAR(r.v.turbidity(), expected, 1e-3f);
+  EXPECT_NEAR(r.v.turbidity(), 50.04f, 0.01f);
+  // Oversampling: alternate 430 and 431 give the mean, half a count more.
+  for (int k = 0; k < fw::turb_window; ++k) r.v.turbidity_sample(static_cast<uint16_t>(430 + (k & 1)));
+  EXPECT_NEAR(r.v.turbidity(), ((430.5f * 5.0f / 1023.0f) - 0.1f) * 25.0f, 1e-3f);
+  // A new calibration applies to the next window.
+  r.param_set("TURB_NTU_V", 40.0f);
+  feed(430);
+  EXPECT_NEAR(r.v.turbidity(), (430.0f * 5.0f / 1023.0f - 0.1f) * 40.0f, 1e-3f);
+  // Telemetry: "turb" goes with the controller values while valid.
+  r.seen();
+  for (int k = 0; k < 60; ++k) {
+    r.v.turbidity_sample(430);
+    r.tick();
+  }
+  std::size_t turb = 0;
+  {
+    mlink::Decoder d;
+    d.push(g_tx.data(), g_tx.size(), [&](const mlink::Frame& f) {
+      mlink::NamedValueFloat m;
+      if (mlink::decode(f, m) && mlink::text_equals(m.name, "turb")) ++turb;
+    });
+  }
+  EXPECT_GE(turb, 5u);
+  // One reading at the upper rail spoils its window: flagged, and no "turb" until a clean one.
+  for (int k = 0; k < 4; ++k) r.v.turbidity_sample(430);  // closes the window the 60 ticks left open
+  for (int k = 0; k < fw::turb_window - 1; ++k) r.v.turbidity_sample(430);
+  r.v.turbidity_sample(1023);
+  EXPECT_TRUE(r.v.flags(r.now) & fw::flag_turb_rail);
+  g_tx.clear();
+  for (int k = 0; k < 10; ++k) r.tick();
+  turb = 0;
+  {
+    mlink::Decoder d;
+    d.push(g_tx.data(), g_tx.size(), [&](const mlink::Frame& f) {
+      mlink::NamedValueFloat m;
+      if (mlink::decode(f, m) && mlink::text_equals(m.name, "turb")) ++turb;
+    });
+  }
+  EXPECT_EQ(turb, 0u);
+  feed(0);  // stuck at 0 V (a broken wire): also a rail
+  EXPECT_TRUE(r.v.flags(r.now) & fw::flag_turb_rail);
+  feed(500);
+  EXPECT_FALSE(r.v.flags(r.now) & fw::flag_turb_rail);
 }
 
 }  // namespace

@@ -19,6 +19,16 @@ inline bool is_zero(float v) {
 }
 inline bool is_zero(double v) { return v == 0.0; }
 
+// a > b for b >= 0 (and a not NaN): IEEE floats of either sign order as their bits read as
+// signed integers once one side is non-negative, so one integer comparison does.
+inline bool greater_than_nonnegative(float a, float b) {
+  __INT32_TYPE__ ia, ib;
+  __builtin_memcpy(&ia, &a, sizeof ia);
+  __builtin_memcpy(&ib, &b, sizeof ib);
+  return ia > ib;
+}
+inline bool greater_than_nonnegative(double a, double b) { return a > b; }
+
 }  // namespace control
 }  // namespace microrov
 

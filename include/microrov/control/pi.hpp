@@ -36,16 +36,19 @@ struct PiConfig {
   T tracking_gain = T(0);   // kt in 1/s for back-calculation (0: use ki / kp, or 1/ts if kp = 0)
 };
 
-// The terms a build of Pi carries. PiLean fits the ATmega328P: no derivative (kd is taken as 0)
-// and no back-calculation (clamping stands in), which is 386 bytes of its flash and 150 cycles
-// of its control step less. The host keeps PiFull.
+// The terms a build of Pi carries. PiLean fits the ATmega328P: no derivative (kd is taken as 0),
+// no back-calculation (clamping stands in) and symmetric limits (out_min is taken as -out_max,
+// as the thrusters' are), which is about 500 bytes of its flash and 250 cycles of its control
+// step less. The host keeps PiFull.
 struct PiFull {
   static constexpr bool derivative = true;
   static constexpr bool back_calculation = true;
+  static constexpr bool symmetric_limits = false;  // found at run time
 };
 struct PiLean {
   static constexpr bool derivative = false;
   static constexpr bool back_calculation = false;
+  static constexpr bool symmetric_limits = true;
 };
 
 template <typename T, typename Terms = PiFull>
@@ -77,8 +80,16 @@ class Pi {
     T unlimited = c_.kp * e + integrator_;
     if (Terms::derivative && has_d_) unlimited += d;
     if (!is_zero(feedforward)) unlimited += feedforward;
-    const bool high = unlimited > c_.out_max;
-    const bool low = !high && unlimited < c_.out_min;
+    // Symmetric limits (the thrusters') take one comparison of |u| and the sign bit.
+    bool high, low;
+    if (Terms::symmetric_limits || symmetric_) {
+      const bool out = magnitude(unlimited) > c_.out_max;
+      high = out && !__builtin_signbit(unlimited);
+      low = out && !high;
+    } else {
+      high = unlimited > c_.out_max;
+      low = !high && unlimited < c_.out_min;
+    }
     out_ = high ? c_.out_max : (low ? c_.out_min : unlimited);
     saturated_ = high || low;
     switch (c_.anti_windup) {
@@ -109,6 +120,7 @@ class Pi {
   void set_limits(T out_min, T out_max) {
     c_.out_min = out_min;
     c_.out_max = out_max;
+    derive();
   }
 
   // Manual mode: the output is u until set_automatic(); the integrator tracks it.
@@ -135,7 +147,10 @@ class Pi {
   const PiConfig<T>& config() const { return c_; }
 
  private:
-  T clamp(T u) const { return u > c_.out_max ? c_.out_max : (u < c_.out_min ? c_.out_min : u); }
+  T clamp(T u) const {
+    if (Terms::symmetric_limits) return magnitude(u) > c_.out_max ? with_sign_of(c_.out_max, u) : u;
+    return u > c_.out_max ? c_.out_max : (u < c_.out_min ? c_.out_min : u);
+  }
   T tracking_gain() const {
     if (c_.tracking_gain > T(0)) return c_.tracking_gain;
     if (c_.kp != T(0) && c_.ki != T(0)) return c_.ki / c_.kp;  // kt = 1/Ti, the usual choice
@@ -149,6 +164,8 @@ class Pi {
     if (!Terms::back_calculation && c_.anti_windup == AntiWindup::back_calculation) c_.anti_windup = AntiWindup::clamping;
     ts_ki_ = c_.ts * c_.ki;
     has_d_ = c_.kd != T(0);
+    if (Terms::symmetric_limits) c_.out_min = -c_.out_max;
+    symmetric_ = Terms::symmetric_limits || c_.out_min == -c_.out_max;
   }
 
   PiConfig<T> c_;
@@ -160,6 +177,7 @@ class Pi {
   T out_ = T(0);
   T manual_out_ = T(0);
   bool has_d_ = false;
+  bool symmetric_ = false;
   bool has_last_ = false;
   bool manual_ = false;
   bool saturated_ = false;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "microrov/fil/analog_input.hpp"
 #include "microrov/fil/cycle_probe.hpp"
 #include "microrov/fil/emulator.hpp"
 #include "microrov/fil/mpu6050.hpp"
@@ -19,6 +20,7 @@
 #include "microrov/fil/uart_bridge.hpp"
 #include "microrov/vehicle/params.hpp"
 #include "microrov/vehicle/simulator.hpp"
+#include "microrov/vehicle/turbidity.hpp"
 
 namespace microrov::fil {
 
@@ -31,6 +33,8 @@ struct RigOptions {
   double water_density_kg_m3 = 997.0;
   double gravity_m_s2 = 9.80665;
   double water_temperature_c = 15.0;
+  vehicle::TurbidityFieldParams water;  // the turbidity field (seeded by `seed`)
+  vehicle::TurbiditySensorParams turbidity_sensor;
 };
 
 class Rig {
@@ -59,6 +63,11 @@ class Rig {
   const vehicle::VehicleParams& params() const { return params_; }
   // The pressure the MS5837 reports for a measured depth.
   double pressure_mbar(double depth_m) const;
+  // The turbidity field, and the sensor's output on ADC0 (forced to a voltage, e.g. a rail, to
+  // test the firmware's checks; nullopt: the sensor model again).
+  const vehicle::TurbidityField& water() const { return water_; }
+  double turbidity_volts() const { return adc0_.volts(); }
+  void force_turbidity_volts(std::optional<double> v) { forced_turbidity_v_ = v; }
 
  private:
   RigOptions opt_;
@@ -70,8 +79,13 @@ class Rig {
   CycleProbe cycles_;
   Ms5837 ms5837_;
   Mpu6050 mpu_;
+  AnalogInput adc0_;
+  vehicle::TurbidityField water_;
+  vehicle::TurbiditySensor turbidity_;
+  std::optional<double> forced_turbidity_v_;
   vehicle::Commands commands_;
   std::uint64_t cycles_per_step_;
+  void serve_sensors();
 };
 
 }  // namespace microrov::fil

@@ -11,6 +11,7 @@
 #include "microrov/station/transport.hpp"
 #include "microrov/vehicle/config.hpp"
 #include "microrov/vehicle/params.hpp"
+#include "microrov/vehicle/turbidity.hpp"
 
 namespace microrov::station {
 
@@ -19,6 +20,8 @@ struct SimTransportOptions {
   std::uint64_t seed = 1;
   double start_depth_m = 0.5;  // where the vehicle floats still when the link opens
   double start_yaw_rad = 0.0;
+  vehicle::TurbidityFieldParams water;  // sampled by the turbidity sensor at the true position
+  vehicle::TurbiditySensorParams turbidity_sensor;
 };
 
 class SimTransport final : public Transport {
