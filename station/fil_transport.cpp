@@ -13,7 +13,7 @@
 namespace microrov::station {
 
 struct FilTransport::Impl {
-  explicit Impl(const fil::RigOptions& o) : rig(o) {}
+  explicit Impl(const fil::RigOptions& o) : rig(o), elf(o.elf) {}
   fil::Rig rig;
   std::string elf;
   double wall_s = 0.0;  // spent stepping, for the speed report
@@ -31,7 +31,6 @@ fil::RigOptions rig_options(const FilTransportOptions& opt) {
 }  // namespace
 
 FilTransport::FilTransport(const FilTransportOptions& opt) : impl_(std::make_unique<Impl>(rig_options(opt))) {
-  impl_->elf = rig_options(opt).elf;
   impl_->rig.settle(opt.start_depth_m, opt.start_yaw_rad);
 }
 

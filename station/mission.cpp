@@ -12,7 +12,6 @@
 #include <toml++/toml.h>
 
 #include "microrov/station/station.hpp"
-#include "microrov/vehicle/record.hpp"
 
 namespace microrov::station {
 
@@ -280,10 +279,7 @@ MissionResult run_mission(Station& st, const Mission& m, const std::function<boo
         return fail("the experiment did not end in time");
       if (st.vehicle().mode() != link::Mode::manual) return fail("the experiment ended in another mode than manual");
     } else if (a == "save_params") {
-      if (!st.read_all_params()) return fail("not every parameter came back");
-      nlohmann::json j = nlohmann::json::object();
-      for (const auto& [id, v] : st.vehicle().params) j[id] = v;
-      vehicle::write_file_atomically(s.file, j.dump(2) + "\n");
+      if (!st.save_params(s.file)) return fail("not every parameter came back");
     }
     if (stopped) return fail("stopped before its end (the dashboard's Stop, or a signal)");
     ++r.steps_done;

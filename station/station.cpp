@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "microrov/station/telemetry_log.hpp"
+#include "microrov/vehicle/record.hpp"
 
 namespace microrov::station {
 
@@ -250,6 +251,14 @@ bool Station::read_all_params(double timeout_s) {
     run_for(0.5);
   }
   return all();
+}
+
+std::optional<std::size_t> Station::save_params(const std::string& path) {
+  if (!read_all_params()) return std::nullopt;
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [id, v] : v_.params) j[id] = v;
+  vehicle::write_file_atomically(path, j.dump(2) + "\n");
+  return j.size();
 }
 
 LinkReport Station::link() const {

@@ -17,7 +17,6 @@
 #include "microrov/station/station.hpp"
 #include "microrov/station/telemetry_log.hpp"
 #include "microrov/station/udp_relay.hpp"
-#include "microrov/vehicle/record.hpp"
 
 namespace microrov::cli {
 
@@ -208,13 +207,8 @@ void run(const StationArgs& a) {
     if (dash && mission && status.state == "idle") failure.clear();  // never started: not a failure
   }
   if (failure.empty() && !a.save_params.empty()) {
-    if (!st.read_all_params()) failure = "--save-params: not every parameter came back";
-    else {
-      nlohmann::json j = nlohmann::json::object();
-      for (const auto& [id, v] : st.vehicle().params) j[id] = v;
-      vehicle::write_file_atomically(a.save_params, j.dump(2) + "\n");
-      say(fmt::format("{} parameters saved to {}", j.size(), a.save_params));
-    }
+    if (const std::optional<std::size_t> n = st.save_params(a.save_params)) say(fmt::format("{} parameters saved to {}", *n, a.save_params));
+    else failure = "--save-params: not every parameter came back";
   }
   dash.reset();
   std::signal(SIGINT, SIG_DFL);

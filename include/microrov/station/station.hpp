@@ -83,6 +83,9 @@ class Station {
   // Every parameter: PARAM_REQUEST_LIST, then PARAM_REQUEST_READ for any missed. True when all
   // of param_count arrived.
   bool read_all_params(double timeout_s = 10.0);
+  // read_all_params(), then the values as a JSON object written to path (atomically); the
+  // number saved, or none when not every parameter came back.
+  std::optional<std::size_t> save_params(const std::string& path);
 
   // Sends nothing (no heartbeats, no commands) for the next `seconds` of link time: a station
   // that hangs, for the failsafe tests.
