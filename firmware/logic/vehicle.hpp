@@ -19,6 +19,7 @@ inline void* operator new(size_t, void* p) noexcept { return p; }  // no <new> i
 #include "microrov/control/mimo_controller.hpp"
 #include "microrov/link/frame.hpp"
 #include "microrov/link/messages.hpp"
+#include "microrov/link/vehicle_flags.hpp"
 #include "ms5837.hpp"
 #include "params.hpp"
 #include "supervisor.hpp"
@@ -31,20 +32,7 @@ using Thrust = control::ThrusterCommands<float>;
 // The loops without the derivative and back-calculation the firmware never uses (flash).
 using Controller = control::MimoController<float, control::PiLean>;
 
-// NAMED_VALUE_FLOAT "flags": the bits of a float (exact below 2^24).
-enum Flag : uint16_t {
-  flag_params_defaulted = 1 << 0,  // EEPROM image bad at boot: defaults in use
-  flag_link_lost = 1 << 1,         // link failsafe since the last arming
-  flag_depth_fault = 1 << 2,
-  flag_gyro_fault = 1 << 3,
-  flag_ascending = 1 << 4,         // past DEPTH_MAX_M
-  flag_reset_watchdog = 1 << 5,    // the last reset was the watchdog's
-  flag_reset_brownout = 1 << 6,
-  flag_bias_valid = 1 << 7,        // a gyro bias has been estimated
-  flag_prom_crc_bad = 1 << 8,
-  flag_link_ok = 1 << 9,           // a ground-station heartbeat within LINK_TMO_MS
-  flag_turb_rail = 1 << 10,        // the turbidity sensor's output at a rail: no "turb" sent
-};
+// NAMED_VALUE_FLOAT "flags": link/vehicle_flags.hpp.
 
 // The turbidity sensor's ADC: 16 readings make one oversampled value; a reading within a count
 // of either rail marks the window (a stuck, shorted or saturated sensor).
@@ -75,10 +63,10 @@ class Vehicle {
     reset_cause_ = reset_cause;
     mimo_ = new (mimo_storage_) Controller(controller_config());
     if (reset_cause & reset_watchdog) {
-      flags_ |= flag_reset_watchdog;
+      flags_ |= link::flag_reset_watchdog;
       texts_.push(t_reset_watchdog);
     } else if (reset_cause & reset_brownout) {
-      flags_ |= flag_reset_brownout;
+      flags_ |= link::flag_reset_brownout;
       texts_.push(t_reset_brownout);
     } else if (reset_cause & reset_external) {
       texts_.push(t_reset_external);
@@ -86,7 +74,7 @@ class Vehicle {
       texts_.push(t_reset_power);
     }
     if (params_.defaulted()) {
-      flags_ |= flag_params_defaulted;
+      flags_ |= link::flag_params_defaulted;
       texts_.push(t_params_defaults);
     }
   }
@@ -103,7 +91,7 @@ class Vehicle {
   void depth_sensor_dead(bool prom_crc_bad) {
     depth_health_.kill();
     if (prom_crc_bad) {
-      flags_ |= flag_prom_crc_bad;
+      flags_ |= link::flag_prom_crc_bad;
       texts_.push(t_prom_crc);
     }
   }
@@ -308,13 +296,13 @@ inline void Vehicle::apply_gains() {
 
 inline uint16_t Vehicle::flags(uint32_t now_ms) const {
   uint16_t f = flags_;
-  if (sup_.link_lost()) f |= flag_link_lost;
-  if (depth_health_.fault()) f |= flag_depth_fault;
-  if (gyro_health_.fault()) f |= flag_gyro_fault;
-  if (sup_.ascending()) f |= flag_ascending;
-  if (heading_.bias_valid()) f |= flag_bias_valid;
-  if (sup_.link_ok(now_ms, hb_timeout_ms())) f |= flag_link_ok;
-  if (turb_at_rail_) f |= flag_turb_rail;
+  if (sup_.link_lost()) f |= link::flag_link_lost;
+  if (depth_health_.fault()) f |= link::flag_depth_fault;
+  if (gyro_health_.fault()) f |= link::flag_gyro_fault;
+  if (sup_.ascending()) f |= link::flag_ascending;
+  if (heading_.bias_valid()) f |= link::flag_bias_valid;
+  if (sup_.link_ok(now_ms, hb_timeout_ms())) f |= link::flag_link_ok;
+  if (turb_at_rail_) f |= link::flag_turb_rail;
   return f;
 }
 

@@ -193,7 +193,7 @@ TEST(Vehicle, BootsDisarmedAndReportsTheResetCause) {
   EXPECT_FALSE(s.heartbeats.front().armed());
   EXPECT_TRUE(has_text(s, "reset: watchdog"));
   ASSERT_FALSE(s.flags.empty());
-  EXPECT_TRUE(static_cast<uint32_t>(s.flags.back()) & fw::flag_reset_watchdog);
+  EXPECT_TRUE(static_cast<uint32_t>(s.flags.back()) & microrov::link::flag_reset_watchdog);
   ASSERT_EQ(s.reset.size(), 1u);  // once, MCUSR's bits
   EXPECT_EQ(s.reset[0], static_cast<float>(fw::reset_watchdog));
   EXPECT_FALSE(s.u_heave.empty());
@@ -211,7 +211,7 @@ TEST(Vehicle, CorruptEepromGivesDefaultsFlagAndStatustext) {
   const Seen s = r.seen();
   EXPECT_TRUE(has_text(s, "params bad: defaults"));
   ASSERT_FALSE(s.flags.empty());
-  EXPECT_TRUE(static_cast<uint32_t>(s.flags.back()) & fw::flag_params_defaulted);
+  EXPECT_TRUE(static_cast<uint32_t>(s.flags.back()) & microrov::link::flag_params_defaulted);
 }
 
 TEST(Vehicle, GoodEepromIsUsedWithoutFlag) {
@@ -223,7 +223,7 @@ TEST(Vehicle, GoodEepromIsUsedWithoutFlag) {
   Rig r(img);
   EXPECT_FLOAT_EQ(r.v.params()[fw::p_yaw_kp], 300.0f);
   r.run(1100, false);
-  EXPECT_FALSE(static_cast<uint32_t>(r.seen().flags.back()) & fw::flag_params_defaulted);
+  EXPECT_FALSE(static_cast<uint32_t>(r.seen().flags.back()) & microrov::link::flag_params_defaulted);
 }
 
 TEST(Vehicle, ParamSetRejectsNaNAndOutOfRangeAndRepliesWithTheValueKept) {
@@ -300,7 +300,7 @@ TEST(Vehicle, HeartbeatLossNeutralWithinOneSecondThenDisarmedAndRearmOnlyOnComma
   EXPECT_EQ(r.v.mode(), Mode::disarmed);
   Seen s = r.seen();
   EXPECT_TRUE(has_text(s, "link lost: disarmed"));
-  EXPECT_TRUE(static_cast<uint32_t>(s.flags.back()) & fw::flag_link_lost);
+  EXPECT_TRUE(static_cast<uint32_t>(s.flags.back()) & microrov::link::flag_link_lost);
   // Still no link: arming is refused.
   r.arm(true);
   EXPECT_EQ(r.last_ack(), mlink::mav_result_denied);
@@ -375,7 +375,7 @@ TEST(Vehicle, DeadSensorAtBootRefusesDepthModes) {
   r.run(1100);
   const Seen s = r.seen();
   EXPECT_TRUE(has_text(s, "depth PROM CRC bad"));
-  EXPECT_TRUE(static_cast<uint32_t>(s.flags.back()) & fw::flag_prom_crc_bad);
+  EXPECT_TRUE(static_cast<uint32_t>(s.flags.back()) & microrov::link::flag_prom_crc_bad);
   r.arm(true);
   r.seen();
   r.mode(Mode::depth_hold);
@@ -631,7 +631,7 @@ TEST(Vehicle, TurbidityOversamplesCalibratesAndFlagsARail) {
   for (int k = 0; k < 4; ++k) r.v.turbidity_sample(430);  // closes the window the 60 ticks left open
   for (int k = 0; k < fw::turb_window - 1; ++k) r.v.turbidity_sample(430);
   r.v.turbidity_sample(1023);
-  EXPECT_TRUE(r.v.flags(r.now) & fw::flag_turb_rail);
+  EXPECT_TRUE(r.v.flags(r.now) & microrov::link::flag_turb_rail);
   g_tx.clear();
   for (int k = 0; k < 10; ++k) r.tick();
   turb = 0;
@@ -644,9 +644,9 @@ TEST(Vehicle, TurbidityOversamplesCalibratesAndFlagsARail) {
   }
   EXPECT_EQ(turb, 0u);
   feed(0);  // stuck at 0 V (a broken wire): also a rail
-  EXPECT_TRUE(r.v.flags(r.now) & fw::flag_turb_rail);
+  EXPECT_TRUE(r.v.flags(r.now) & microrov::link::flag_turb_rail);
   feed(500);
-  EXPECT_FALSE(r.v.flags(r.now) & fw::flag_turb_rail);
+  EXPECT_FALSE(r.v.flags(r.now) & microrov::link::flag_turb_rail);
 }
 
 }  // namespace

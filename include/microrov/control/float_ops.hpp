@@ -29,6 +29,16 @@ inline bool greater_than_nonnegative(float a, float b) {
 }
 inline bool greater_than_nonnegative(double a, double b) { return a > b; }
 
+// v > 0 and v < 0 (v not NaN) by the sign and magnitude bits.
+inline bool is_positive(float v) {
+  __INT32_TYPE__ b;
+  __builtin_memcpy(&b, &v, sizeof b);
+  return b > 0;
+}
+inline bool is_positive(double v) { return v > 0.0; }
+inline bool is_negative(float v) { return __builtin_signbit(v) && !is_zero(v); }
+inline bool is_negative(double v) { return v < 0.0; }
+
 }  // namespace control
 }  // namespace microrov
 

@@ -46,12 +46,12 @@ class MimoController {
     // The differential part keeps priority over surge when a rear thruster saturates: the
     // heading matters more than speed.
     const T yaw_part = clamp(u_yaw_, c_.rear_limit);
-    if (is_zero(surge)) {  // the usual case, and ~500 cycles less on the ATmega328P
+    if (is_zero(surge)) {  // no surge: ~300 cycles less on the ATmega328P
       out.left = yaw_part;
       out.right = -yaw_part;
       return out;
     }
-    const T room = c_.rear_limit - magnitude(yaw_part);
+    const T room = c_.rear_limit - magnitude(yaw_part);  // >= 0: yaw_part is within the limit
     const T surge_part = clamp(surge, room);
     out.left = surge_part + yaw_part;
     out.right = surge_part - yaw_part;
@@ -65,7 +65,9 @@ class MimoController {
   void set_heave_to_yaw_ff(T k) { c_.heave_to_yaw_ff = k; }
 
  private:
-  static T clamp(T v, T limit) { return magnitude(v) > limit ? with_sign_of(limit, v) : v; }
+  // limit >= 0 (the thrusters' limits, the room left by yaw): one integer comparison on the
+  // ATmega328P instead of a float one.
+  static T clamp(T v, T limit) { return greater_than_nonnegative(magnitude(v), limit) ? with_sign_of(limit, v) : v; }
 
   MimoConfig<T> c_;
   Pi<T, Terms> heave_;

@@ -83,7 +83,7 @@ class Pi {
     // Symmetric limits (the thrusters') take one comparison of |u| and the sign bit.
     bool high, low;
     if (Terms::symmetric_limits || symmetric_) {
-      const bool out = magnitude(unlimited) > c_.out_max;
+      const bool out = greater_than_nonnegative(magnitude(unlimited), c_.out_max);  // out_max >= 0 here
       high = out && !__builtin_signbit(unlimited);
       low = out && !high;
     } else {
@@ -97,7 +97,7 @@ class Pi {
         integrator_ += ts_ki_ * e;
         break;
       case AntiWindup::clamping: {
-        const bool pushing_out = (high && e > T(0)) || (low && e < T(0));
+        const bool pushing_out = (high && is_positive(e)) || (low && is_negative(e));
         if (!pushing_out) integrator_ += ts_ki_ * e;
         break;
       }
