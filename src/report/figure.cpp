@@ -82,6 +82,8 @@ bool is_break(const Series& s, std::size_t i) { return std::isnan(s.x[i]) || std
 
 bool has_band(const Series& s) { return !s.y_low.empty(); }
 
+bool has_color(const Series& s) { return !s.color.empty(); }
+
 // Points gnuplot can draw: finite, and positive on a logarithmic axis.
 bool plottable(const Series& s, const Panel& p) {
   for (std::size_t i = 0; i < s.x.size(); ++i) {
@@ -119,6 +121,7 @@ void validate(const Figure& f) {
     const std::string where = fig + ", panel " + std::to_string(p + 1);
     validate_range(where, "x", panel.x_range, panel.log_x);
     validate_range(where, "y", panel.y_range, panel.log_y);
+    validate_range(where, "cb", panel.cb_range, false);
     for (const double v : panel.hlines) {
       if (!std::isfinite(v)) throw std::invalid_argument(where + ": hline " + number(v) + " is not finite");
     }
@@ -140,6 +143,17 @@ void validate(const Figure& f) {
       if (std::find(styles.begin(), styles.end(), s.style) == styles.end()) {
         throw std::invalid_argument(at + ": unknown style '" + s.style + "'");
       }
+      if (has_color(s) && s.color.size() != s.x.size()) {
+        throw std::invalid_argument(at + ": color has " + std::to_string(s.color.size()) + " values, x has " +
+                                    std::to_string(s.x.size()));
+      }
+      // Checked both ways so a colour column is never silently dropped or missing.
+      if (s.style == "palette" && !has_color(s) && !s.x.empty()) {
+        throw std::invalid_argument(at + ": style 'palette' needs color values");
+      }
+      if (s.style != "palette" && has_color(s)) {
+        throw std::invalid_argument(at + ": color is only drawn with style 'palette', not '" + s.style + "'");
+      }
       for (std::size_t i = 0; i < s.x.size(); ++i) {
         if (is_break(s, i)) continue;  // a NaN is a line break; the band is not drawn there either
         auto check = [&](const char* column, double v) {
@@ -149,6 +163,7 @@ void validate(const Figure& f) {
         };
         check("x", s.x[i]);
         check("y", s.y[i]);
+        if (has_color(s)) check("color", s.color[i]);
         if (has_band(s)) {
           check("y_low", s.y_low[i]);
           check("y_high", s.y_high[i]);
@@ -158,7 +173,12 @@ void validate(const Figure& f) {
   }
 }
 
-std::string columns_of(const Series& s) { return has_band(s) ? "x y y_low y_high" : "x y"; }
+std::string columns_of(const Series& s) {
+  std::string out = "x y";
+  if (has_color(s)) out += " color";
+  if (has_band(s)) out += " y_low y_high";
+  return out;
+}
 
 // One block per series that has points; returns each series' block index (-1: not written).
 std::vector<std::vector<int>> write_data(const Figure& f, const std::string& path) {
@@ -167,7 +187,8 @@ std::vector<std::vector<int>> write_data(const Figure& f, const std::string& pat
   head << "# " << f.name << ".dat: data of " << f.name << ".gp";
   if (!f.title.empty()) head << " (" << comment(f.title) << ")";
   head << "\n# One block per series, separated by two blank lines (gnuplot `index`); a single blank\n"
-          "# line inside a block breaks the line. Columns: x y, plus y_low y_high for a shaded band.\n";
+          "# line inside a block breaks the line. Columns: x y, then color for a colour-mapped series,\n"
+          "# then y_low y_high for a shaded band.\n";
   int next = 0;
   for (std::size_t p = 0; p < f.panels.size(); ++p) {
     const Panel& panel = f.panels[p];
@@ -199,6 +220,7 @@ std::vector<std::vector<int>> write_data(const Figure& f, const std::string& pat
         pending_break = false;
         any = true;
         body << number(s.x[i]) << ' ' << number(s.y[i]);
+        if (has_color(s)) body << ' ' << number(s.color[i]);
         if (has_band(s)) body << ' ' << number(s.y_low[i]) << ' ' << number(s.y_high[i]);
         body << "\n";
       }
@@ -215,9 +237,23 @@ constexpr const char* palette[linetypes][2] = {
     {"#0072B2", "7"}, {"#E69F00", "5"}, {"#009E73", "9"},  {"#D55E00", "11"},
     {"#56B4E9", "13"}, {"#CC79A7", "1"}, {"#000000", "2"}, {"#999999", "3"}};
 
+// Viridis at nine stops: perceptually uniform, monotonic in lightness (so it survives grayscale
+// printing) and readable with the common colour-vision deficiencies.
+constexpr const char* colour_map =
+    "set palette defined (0 \"#440154\", 1 \"#472D7B\", 2 \"#3B528B\", 3 \"#2C728E\", 4 \"#21918C\", "
+    "5 \"#28AE80\", 6 \"#5EC962\", 7 \"#ADDC30\", 8 \"#FDE725\")";
+
+bool is_palette(const Series& s) { return s.style == "palette"; }
+
 std::string with_clause(const Series& s) {
   std::string w = "with ";
-  w += s.style == "dashed" ? std::string("lines") : s.style;
+  if (s.style == "dashed") {
+    w += "lines";
+  } else if (is_palette(s)) {
+    w += "points";
+  } else {
+    w += s.style;
+  }
   return w;
 }
 
@@ -253,6 +289,11 @@ void write_panel(std::ostringstream& gp, const Figure& f, std::size_t p, const s
     }
   }
 
+  // Every panel sets these, since a multiplot panel inherits whatever the one before it set.
+  const bool colour_scale = std::any_of(drawn.begin(), drawn.end(), [&](std::size_t k) { return is_palette(panel.series[k]); });
+  gp << in << (panel.equal_axes ? "set size ratio -1" : "set size noratio") << "\n";
+  if (!colour_scale) gp << in << "unset colorbox\n";
+
   if (drawn.empty()) {
     // An empty plot is a gnuplot error; an empty frame with a note says what happened.
     gp << in << "set xrange " << (panel.x_range && !panel.log_x ? range(panel.x_range) : "[0:1]") << "\n";
@@ -279,6 +320,12 @@ void write_panel(std::ostringstream& gp, const Figure& f, std::size_t p, const s
   }
   const bool any_label = std::any_of(drawn.begin(), drawn.end(), [&](std::size_t k) { return !panel.series[k].label.empty(); });
   gp << in << "set key " << (any_label ? "on" : "off") << "\n";
+  if (colour_scale) {
+    gp << in << colour_map << "\n";
+    gp << in << "set cbrange " << range(panel.cb_range) << "\n";
+    gp << in << "set cblabel " << quoted(panel.cblabel) << " noenhanced\n";
+    gp << in << "set colorbox\n";
+  }
 
   // Bands first, so every line is drawn over every band.
   std::vector<std::string> items;
@@ -287,7 +334,8 @@ void write_panel(std::ostringstream& gp, const Figure& f, std::size_t p, const s
     if (!has_band(s)) continue;
     std::string item = "dat index ";
     item += std::to_string(block[k]);
-    item += " using 1:3:4 with filledcurves lt ";
+    item += has_color(s) ? " using 1:4:5" : " using 1:3:4";
+    item += " with filledcurves lt ";
     item += std::to_string(k % linetypes + 1);
     item += " fs transparent solid 0.2 noborder notitle";
     items.push_back(item);
@@ -296,11 +344,12 @@ void write_panel(std::ostringstream& gp, const Figure& f, std::size_t p, const s
     const Series& s = panel.series[k];
     std::string item = "dat index ";
     item += std::to_string(block[k]);
-    item += " using 1:2 ";
+    item += is_palette(s) ? " using 1:2:3 " : " using 1:2 ";
     item += with_clause(s);
     item += " lt ";
     item += std::to_string(k % linetypes + 1);
     if (s.style == "dashed") item += " dt 2";
+    if (is_palette(s)) item += " pt 7 lc palette";
     if (s.label.empty()) {
       item += " notitle";
     } else {
@@ -386,7 +435,7 @@ bool non_empty_file(const std::string& path) {
 }  // namespace
 
 const std::vector<std::string>& series_styles() {
-  static const std::vector<std::string> s{"lines", "dashed", "points", "linespoints", "steps", "impulses"};
+  static const std::vector<std::string> s{"lines", "dashed", "points", "linespoints", "steps", "impulses", "palette"};
   return s;
 }
 

@@ -264,6 +264,120 @@ TEST(Figure, SinglePanelWithoutTitleIsAPlainPlot) {
   EXPECT_EQ(figure_size_px(f), (std::pair{900, 300}));
 }
 
+// A track coloured by turbidity next to a plain line panel.
+Figure palette_figure() {
+  Figure f;
+  f.name = "fig09_track";
+  f.columns = 2;
+  Panel track;
+  track.title = "Track";
+  track.xlabel = "east [m]";
+  track.ylabel = "north [m]";
+  track.cblabel = "turbidity [NTU]";
+  track.cb_range = std::pair{0.0, 5.0};
+  track.equal_axes = true;
+  Series s = series("track", {0, 1, nan, 2.5, 4}, {0, 0.5, nan, 1, -2});
+  s.style = "palette";
+  s.color = {0.25, 1.5, nan, 3, 4.75};  // the colour at a break is not written
+  track.series.push_back(s);
+  Panel depth;
+  depth.title = "Depth";
+  depth.series.push_back(series("depth", {0, 1, 2}, {0, -1, -1.5}));
+  f.panels = {track, depth};
+  return f;
+}
+
+TEST(Figure, PaletteSeriesWritesXYColorColumns) {
+  TempDir dir;
+  Figure f = palette_figure();
+  const FigureFiles files = write_figure(f, dir.str());
+  const auto blocks = parse_dat(files.data);
+  ASSERT_EQ(blocks.size(), 2u);
+  ASSERT_EQ(blocks[0].size(), 2u);
+  EXPECT_EQ(blocks[0][0], (Rows{{0, 0, 0.25}, {1, 0.5, 1.5}}));
+  EXPECT_EQ(blocks[0][1], (Rows{{2.5, 1, 3}, {4, -2, 4.75}}));
+  EXPECT_EQ(blocks[1][0], (Rows{{0, 0}, {1, -1}, {2, -1.5}}));
+  const std::string text = read(files.data);
+  EXPECT_NE(text.find("# index 0: series 'track' (panel 1), columns x y color\n"), std::string::npos) << text;
+
+  // With a band as well, the colour stays third and the band follows it.
+  f.panels[0].series[0].y_low = {-1, -0.5, nan, 0, -3};
+  f.panels[0].series[0].y_high = {1, 1.5, nan, 2, -1};
+  const FigureFiles banded = write_figure(f, dir.str());
+  EXPECT_EQ(parse_dat(banded.data)[0][0], (Rows{{0, 0, 0.25, -1, 1}, {1, 0.5, 1.5, -0.5, 1.5}}));
+  const std::string gp = read(banded.script);
+  EXPECT_NE(gp.find("dat index 0 using 1:4:5 with filledcurves lt 1"), std::string::npos) << gp;
+  EXPECT_NE(read(banded.data).find("columns x y color y_low y_high\n"), std::string::npos);
+}
+
+TEST(Figure, MalformedColorThrowsNamingTheSeries) {
+  TempDir dir;
+  auto expect_throw = [&](auto change, const std::string& needle) {
+    Figure f = palette_figure();
+    change(f);
+    try {
+      write_figure(f, dir.str());
+      ADD_FAILURE() << "expected std::invalid_argument for " << needle;
+    } catch (const std::invalid_argument& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("figure 'fig09_track'"), std::string::npos) << m;
+      EXPECT_NE(m.find(needle), std::string::npos) << m;
+    }
+  };
+  expect_throw([](Figure& f) { f.panels[0].series[0].color.pop_back(); }, "series 'track' (panel 1): color has 4 values, x has 5");
+  expect_throw([](Figure& f) { f.panels[0].series[0].color[3] = std::numeric_limits<double>::infinity(); },
+               "series 'track' (panel 1): color[3] = inf is not finite");
+  expect_throw([](Figure& f) { f.panels[0].series[0].color[1] = nan; }, "series 'track' (panel 1): color[1] = nan is not finite");
+  expect_throw([](Figure& f) { f.panels[1].series[0].color = {1, 2, 3}; },
+               "series 'depth' (panel 2): color is only drawn with style 'palette', not 'lines'");
+  expect_throw([](Figure& f) { f.panels[0].series[0].color.clear(); }, "series 'track' (panel 1): style 'palette' needs color values");
+  expect_throw([](Figure& f) { f.panels[0].cb_range = std::pair{2.0, 2.0}; }, "panel 1: cb_range [2, 2] is empty");
+  expect_throw([](Figure& f) { f.panels[0].cb_range = std::pair{0.0, nan}; }, "panel 1: cb_range [0, nan] is not finite");
+  // A palette series without points needs no colours: it is skipped like any empty series.
+  Figure f = palette_figure();
+  f.panels[0].series.push_back(series("none", {}, {}));
+  f.panels[0].series.back().style = "palette";
+  EXPECT_NO_THROW(write_figure(f, dir.str()));
+}
+
+TEST(Figure, PalettePanelScriptSetsColourBoxAndLaterPanelsUnsetIt) {
+  TempDir dir;
+  Figure f = palette_figure();
+  const std::string gp = read(write_figure(f, dir.str()).script);
+  const std::size_t second = gp.find("# Panel 2");
+  ASSERT_NE(second, std::string::npos) << gp;
+  const std::string one = gp.substr(0, second), two = gp.substr(second);
+  const auto has = [](const std::string& text, const std::string& s) { return text.find(s) != std::string::npos; };
+  EXPECT_TRUE(has(one, "dat index 0 using 1:2:3 with points lt 1 pt 7 lc palette title \"track\" noenhanced")) << gp;
+  EXPECT_TRUE(has(one, "  set palette defined (0 \"#440154\", ")) << gp;
+  EXPECT_TRUE(has(one, ", 8 \"#FDE725\")\n")) << gp;
+  EXPECT_TRUE(has(one, "  set cbrange [0:5]\n")) << gp;
+  EXPECT_TRUE(has(one, "  set cblabel \"turbidity [NTU]\" noenhanced\n")) << gp;
+  EXPECT_TRUE(has(one, "  set colorbox\n")) << gp;
+  EXPECT_TRUE(has(one, "  set size ratio -1\n")) << gp;
+  EXPECT_FALSE(has(one, "unset colorbox")) << gp;
+  // The line panel must not inherit the colour box or the aspect ratio.
+  EXPECT_TRUE(has(two, "  unset colorbox\n")) << gp;
+  EXPECT_TRUE(has(two, "  set size noratio\n")) << gp;
+  EXPECT_TRUE(has(two, "dat index 1 using 1:2 with lines lt 1 title \"depth\" noenhanced")) << gp;
+  EXPECT_FALSE(has(two, "palette")) << gp;
+  EXPECT_FALSE(has(two, "  set colorbox\n")) << gp;
+
+  // Without cb_range the colour scale follows the data.
+  f.panels[0].cb_range.reset();
+  EXPECT_TRUE(has(read(write_figure(f, dir.str()).script), "  set cbrange [*:*]\n"));
+}
+
+// Width and height from a PNG's IHDR chunk.
+std::pair<int, int> png_size(const std::string& png) {
+  auto be32 = [&](std::size_t at) {
+    int v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(png[at + i]);
+    return v;
+  };
+  return png.size() >= 24 ? std::pair{be32(16), be32(20)} : std::pair{0, 0};
+}
+
 void expect_rendered(const FigureFiles& f) {
   const std::string svg = read(f.svg), png = read(f.png);
   ASSERT_FALSE(svg.empty()) << f.svg;
@@ -286,6 +400,7 @@ TEST(Render, TwoFiguresProduceSvgAndPng) {
   for (const std::string& style : series_styles()) {
     p.series.push_back(series("u_" + style, {0, 1, 2, 3}, {0, 1, 0.5, 2}));
     p.series.back().style = style;
+    if (style == "palette") p.series.back().color = {1, 2, 3, 4};
   }
   Panel empty;
   empty.title = "nothing here";
@@ -304,6 +419,24 @@ TEST(Render, TwoFiguresProduceSvgAndPng) {
   const std::string cmd = "cd '" + dir.str() + "' && gnuplot fig08-styles.gp 2>/dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   expect_rendered(files[1]);
+}
+
+TEST(Render, PalettePanelAndLinesPanelProduceSvgAndPng) {
+  if (!gnuplot_available()) GTEST_SKIP() << "gnuplot is not installed";
+  TempDir dir;
+  Figure f = palette_figure();
+  f.title = "Dive 3";
+  const FigureFiles files = write_figure(f, dir.str());
+  render({files}, dir.str());
+  expect_rendered(files);
+  EXPECT_GT(fs::file_size(files.svg), 0u);
+  EXPECT_GT(fs::file_size(files.png), 0u);
+  EXPECT_EQ(png_size(read(files.png)), (std::pair{900, 330}));
+  const std::string svg = read(files.svg);
+  EXPECT_NE(svg.find("turbidity [NTU]"), std::string::npos) << "the colour bar is labelled";
+  // The colour box is drawn from the dark end of the map (#440154) up.
+  EXPECT_NE(svg.find("fill = 'rgb( 68,   1,  84)'"), std::string::npos) << "the colour box is drawn";
+  EXPECT_NE(svg.find("Depth"), std::string::npos);
 }
 
 TEST(Render, GnuplotErrorsAreReportedWithItsMessage) {

@@ -13,8 +13,9 @@ namespace microrov::report {
 struct Series {
   std::string label;           // legend entry ("" = no legend entry)
   std::vector<double> x, y;    // same length; a NaN in x or y breaks the line (contour polylines)
-  std::string style = "lines"; // "lines", "dashed", "points", "linespoints", "steps", "impulses"
+  std::string style = "lines"; // "lines", "dashed", "points", "linespoints", "steps", "impulses", "palette"
   std::vector<double> y_low, y_high;  // optional shaded band, same length as x, drawn under the line
+  std::vector<double> color;   // optional per-point value mapped to colour (style "palette"): same length as x
 };
 
 struct Panel {
@@ -23,6 +24,9 @@ struct Panel {
   bool log_x = false, log_y = false;
   std::optional<std::pair<double, double>> x_range, y_range;
   std::vector<double> hlines, vlines;  // thin grey dashed reference lines
+  std::string cblabel;                 // colour-bar label, shown when the panel has a "palette" series
+  std::optional<std::pair<double, double>> cb_range;  // colour scale; autoscaled when unset
+  bool equal_axes = false;             // one unit is as long on x as on y (tracks in metres)
 };
 
 struct Figure {
@@ -45,9 +49,10 @@ const std::vector<std::string>& series_styles();
 // Canvas size of the rendered figure in pixels: {width, height}.
 std::pair<int, int> figure_size_px(const Figure& f);
 
-// Writes <dir>/<name>.dat (one `index` block per non-empty series, columns x y [y_low y_high])
-// and <dir>/<name>.gp, creating dir if needed. Throws std::invalid_argument for a bad name,
-// mismatched lengths, an unknown style or a non-finite value (naming figure, series and index).
+// Writes <dir>/<name>.dat (one `index` block per non-empty series, columns x y [color]
+// [y_low y_high]) and <dir>/<name>.gp, creating dir if needed. Throws std::invalid_argument for a
+// bad name, mismatched lengths, an unknown style, color without style "palette" (or the reverse)
+// or a non-finite value (naming figure, series and index).
 FigureFiles write_figure(const Figure& f, const std::string& dir);
 
 // Runs gnuplot once on all the scripts, in order, from dir, and checks every SVG and PNG exists
