@@ -164,5 +164,14 @@ TEST(FloatOps, GreaterThanANonNegativeFloatByItsBits) {
   EXPECT_FALSE(is_zero(1e-30f));
 }
 
+TEST(FloatOps, SignTestsByBitsAgreeWithComparisons) {
+  for (float v : {-1e30f, -3.0f, -1e-40f, -0.0f, 0.0f, 1e-40f, 2.5f, 1e30f}) {
+    EXPECT_EQ(is_positive(v), v > 0.0f) << v;
+    EXPECT_EQ(is_negative(v), v < 0.0f) << v;
+    EXPECT_EQ(is_positive(static_cast<double>(v)), v > 0.0f) << v;
+    EXPECT_EQ(is_negative(static_cast<double>(v)), v < 0.0f) << v;
+  }
+}
+
 }  // namespace
 }  // namespace microrov::control
