@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace microrov::control {
 namespace {
 
@@ -158,7 +160,8 @@ TEST(Pi, SymmetricLimitsGiveTheSameLoopAsTheGeneralPath) {
 
 TEST(FloatOps, GreaterThanANonNegativeFloatByItsBits) {
   for (float b : {0.0f, 0.2f, 5.0f, 30.0f})
-    for (float a : {-100.0f, -1.0f, -0.0f, 0.0f, 0.1999f, 0.2f, 0.2001f, 4.9f, 5.0f, 5.1f, 1e6f})
+    for (float a : {-100.0f, -1.0f, -0.0f, 0.0f, 0.1999f, 0.2f, 0.2001f, 4.9f, 5.0f, 5.1f, 1e6f, HUGE_VALF, -HUGE_VALF,
+                    std::nanf(""), -std::nanf("")})
       EXPECT_EQ(greater_than_nonnegative(a, b), a > b) << a << " > " << b;
   EXPECT_TRUE(is_zero(-0.0f));
   EXPECT_FALSE(is_zero(1e-30f));

@@ -19,13 +19,14 @@ inline bool is_zero(float v) {
 }
 inline bool is_zero(double v) { return v == 0.0; }
 
-// a > b for b >= 0 (and a not NaN): IEEE floats of either sign order as their bits read as
-// signed integers once one side is non-negative, so one integer comparison does.
+// a > b for b >= 0 (not NaN): IEEE floats of either sign order as their bits read as signed
+// integers once one side is non-negative, so integer comparisons do; a NaN compares false, as
+// with the float comparison (a NaN output stays NaN through the clamps).
 inline bool greater_than_nonnegative(float a, float b) {
   __INT32_TYPE__ ia, ib;
   __builtin_memcpy(&ia, &a, sizeof ia);
   __builtin_memcpy(&ib, &b, sizeof ib);
-  return ia > ib;
+  return ia > ib && ia <= 0x7F800000;  // above +inf's bits: a NaN
 }
 inline bool greater_than_nonnegative(double a, double b) { return a > b; }
 
