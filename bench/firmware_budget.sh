@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The firmware's resource budget on the ATmega328P: flash (text + data) <= 16384 B, RAM
 # (data + bss) <= 1024 B, and the worst control step <= 4000 cycles as measured by
-# `microrov fil` (Scenarios I and II, GPIOR0 probe). Builds nothing; exits 1 over budget, 2 when
+# `microrov fil` (Scenarios I and II, GPIOR0 probe) and by `microrov station --fil` on surge legs. Builds nothing; exits 1 over budget, 2 when
 # the build lacks the firmware or microrov. CTest runs it as firmware.BudgetWithCycles.
 #   bench/firmware_budget.sh [BUILD_DIR] [FIRMWARE_ELF]   (default build/release)
 set -euo pipefail
@@ -47,6 +47,24 @@ for scenario in 1 2; do
   steps=$((steps + n))
   speeds="$speeds $(sed -E 's/^emulator: ([0-9.]+) emulated.*/\1/' <<<"$line")x"
 done
+# And a survey: surge legs through the ground station (MANUAL_CONTROL x mixed with the yaw loop).
+survey=$(dirname "$0")/firmware_budget_survey.toml
+if ! "$microrov" station --fil --elf "$elf" --mission "$survey" --log "$tmp/logs" >"$tmp/station.out" 2>&1; then
+  echo "firmware_budget: microrov station --fil --mission $survey failed:" >&2
+  cat "$tmp/station.out" >&2
+  exit 2
+fi
+# "firmware: control step max N cycles, mean M (K steps); R resets"
+line=$(grep '^firmware: control step' "$tmp/station.out") ||
+  { echo "firmware_budget: no control-step line from microrov station:" >&2; cat "$tmp/station.out" >&2; exit 2; }
+worst=$(sed -E 's/.*max ([0-9]+) cycles.*/\1/' <<<"$line")
+mean=$(sed -E 's/.*mean ([0-9]+) .*/\1/' <<<"$line")
+n=$(sed -E 's/.*\(([0-9]+) steps\).*/\1/' <<<"$line")
+[[ "$worst" =~ ^[0-9]+$ && "$mean" =~ ^[0-9]+$ && "$n" =~ ^[0-9]+$ ]] ||
+  { echo "firmware_budget: cannot read the cycle counts from: $line" >&2; exit 2; }
+[ "$worst" -gt "$step_worst" ] && step_worst=$worst
+step_sum=$((step_sum + mean * n))
+steps=$((steps + n))
 step_mean=$((step_sum / steps))
 
 pct() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", 100 * a / b }'; }
@@ -60,5 +78,5 @@ echo "firmware: $elf"
 report "flash (text+data)" "$flash" "$flash_max" B
 report "RAM (data+bss)" "$ram" "$ram_max" B
 report "control step max" "$step_worst" "$step_max" cycles
-echo "control step mean: $step_mean cycles over $steps steps (${duration} s of Scenarios I and II; emulator at${speeds} real time)"
+echo "control step mean: $step_mean cycles over $steps steps (${duration} s of Scenarios I and II, emulator at${speeds} real time; and $(basename "$survey"))"
 exit $status

@@ -20,7 +20,11 @@ AnalogInput::AnalogInput(Emulator& emu, int channel) {
 
 void AnalogInput::set_volts(double v) {
   volts_ = std::clamp(v, 0.0, 5.0);
-  avr_raise_irq(irq_, static_cast<uint32_t>(std::lround(volts_ * 1000.0)));
+  // simavr converts whole millivolts as floor(mV * 1023 / 5000); the chip's ideal transfer
+  // rounds (its first step at half a count), so half a count goes in first: without it every
+  // reading is half a count low on average (0.06 NTU of the turbidity sensor).
+  constexpr double half_count_mv = 0.5 * 5000.0 / 1023.0;
+  avr_raise_irq(irq_, static_cast<uint32_t>(std::lround(std::min(volts_ * 1000.0 + half_count_mv, 5000.0))));
 }
 
 }  // namespace microrov::fil

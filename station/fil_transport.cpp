@@ -26,6 +26,7 @@ fil::RigOptions rig_options(const FilTransportOptions& opt) {
   if (o.elf.empty()) throw std::runtime_error("--fil: this build has no firmware; name the firmware ELF");
   if (!std::filesystem::exists(o.elf)) throw std::runtime_error(o.elf + ": no such file (build the firmware target)");
   o.seed = opt.seed;
+  o.params = opt.params;
   return o;
 }
 }  // namespace
@@ -53,6 +54,15 @@ double FilTransport::now_s() const { return impl_->rig.emulator().seconds(); }
 std::string FilTransport::describe() const { return fmt::format("firmware in the emulator ({})", impl_->elf); }
 
 std::optional<vehicle::Truth> FilTransport::truth() const { return impl_->rig.simulator().truth(); }
+
+std::optional<double> FilTransport::true_turbidity_ntu() const {
+  const vehicle::Truth t = impl_->rig.simulator().truth();
+  return impl_->rig.water().ntu(t.north_m, t.east_m, t.depth_m);
+}
+
+void FilTransport::force_turbidity_volts(std::optional<double> v) { impl_->rig.force_turbidity_volts(v); }
+
+fil::CycleStats FilTransport::control_step_cycles() const { return impl_->rig.cycles().stats(); }
 
 int FilTransport::resets() const { return impl_->rig.emulator().resets(); }
 

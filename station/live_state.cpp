@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "microrov/link/vehicle_flags.hpp"
 #include "microrov/station/station.hpp"
 
 namespace microrov::station {
@@ -37,7 +38,9 @@ void LiveState::update(const Station& st, const MissionStatus& mission, const st
     const double t = v.position->time_boot_ms * 1e-3;
     if (t < last_t_) series_.clear();  // the vehicle restarted
     if (t != last_t_) {
-      series_.push_back({t, v.position->z, named("depth_sp"), v.attitude->yaw, named("yaw_sp"), named("u_heave"), named("u_yaw")});
+      series_.push_back({t, v.position->z, named("depth_sp"), v.attitude->yaw, named("yaw_sp"), named("u_heave"), named("u_yaw"),
+                         v.turbidity_ntu ? static_cast<double>(*v.turbidity_ntu) : std::nan(""),
+                         v.track ? v.track->north_m : std::nan(""), v.track ? v.track->east_m : std::nan("")});
       while (!series_.empty() && series_.front()[0] < t - window_s_) series_.pop_front();
       last_t_ = t;
     }
@@ -63,9 +66,13 @@ nlohmann::json LiveState::build(const Station& st, const MissionStatus& mission)
   j["armed"] = v.armed();
   j["mode"] = v.mode() ? nlohmann::json(mode_name(*v.mode())) : nlohmann::json(nullptr);
   const unsigned flags = v.named.count("flags") ? static_cast<unsigned>(v.named.at("flags")) : 0u;
-  j["flags"] = {{"params_defaulted", (flags & 1u) != 0},  {"link_lost", (flags & 2u) != 0},
-                {"depth_fault", (flags & 4u) != 0},       {"gyro_fault", (flags & 8u) != 0},
-                {"ascending", (flags & 16u) != 0},        {"reset_watchdog", (flags & 32u) != 0}};
+  j["flags"] = {{"params_defaulted", (flags & link::flag_params_defaulted) != 0},
+                {"link_lost", (flags & link::flag_link_lost) != 0},
+                {"depth_fault", (flags & link::flag_depth_fault) != 0},
+                {"gyro_fault", (flags & link::flag_gyro_fault) != 0},
+                {"ascending", (flags & link::flag_ascending) != 0},
+                {"reset_watchdog", (flags & link::flag_reset_watchdog) != 0},
+                {"turbidity_rail", (flags & link::flag_turb_rail) != 0}};
   j["link"] = {{"frames", l.frames}, {"lost", l.lost}, {"crc_errors", l.crc_errors}, {"bytes_dropped", l.bytes_dropped},
                {"sent", l.sent},     {"latency_ms", {{"mean", l.latency_mean_ms}, {"max", l.latency_max_ms}, {"samples", l.latency_samples}}},
                {"link_losses", l.link_losses}};
@@ -80,10 +87,18 @@ nlohmann::json LiveState::build(const Station& st, const MissionStatus& mission)
   veh["u_yaw"] = named("u_yaw");
   veh["servo"] = v.servo ? nlohmann::json({v.servo->servo_raw[0], v.servo->servo_raw[1], v.servo->servo_raw[2]})
                          : nlohmann::json(nullptr);
+  static const char* status_names[] = {"ok", "rail", "none"};
+  veh["turbidity_ntu"] = v.turbidity_ntu ? finite_or_null(*v.turbidity_ntu) : nlohmann::json(nullptr);
+  veh["turbidity_status"] = status_names[static_cast<int>(v.turbidity_status)];
+  veh["north_m"] = v.track ? finite_or_null(v.track->north_m) : nlohmann::json(nullptr);
+  veh["east_m"] = v.track ? finite_or_null(v.track->east_m) : nlohmann::json(nullptr);
+  veh["speed_m_s"] = v.track ? finite_or_null(v.track->speed_m_s) : nlohmann::json(nullptr);
   j["vehicle"] = veh;
-  static const char* names[] = {"t", "depth_m", "depth_sp_m", "yaw_rad", "yaw_sp_rad", "u_heave", "u_yaw"};
+  static const char* names[] = {"t", "depth_m", "depth_sp_m", "yaw_rad", "yaw_sp_rad", "u_heave", "u_yaw",
+                                "turbidity_ntu", "north_m", "east_m"};
+  static_assert(std::size(names) == std::tuple_size_v<Row>);
   nlohmann::json series = nlohmann::json::object();
-  for (std::size_t c = 0; c < 7; ++c) {
+  for (std::size_t c = 0; c < std::size(names); ++c) {
     nlohmann::json col = nlohmann::json::array();
     for (const auto& row : series_) col.push_back(finite_or_null(row[c]));
     series[names[c]] = std::move(col);

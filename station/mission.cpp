@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
@@ -82,6 +83,9 @@ const std::map<std::string, std::set<std::string>>& allowed_keys() {
       {"gains", {"heave", "yaw", "ff"}},
       {"experiment", {"profile", "axis", "amplitude", "step_s", "duration_s", "seed"}},
       {"save_params", {"file"}},
+      {"surge", {"surge"}},
+      {"leg", {"heading_deg", "duration_s", "surge", "depth", "turn_tolerance_deg", "turn_timeout", "settle_s"}},
+      {"profile", {"from", "to", "step", "dwell_s", "tolerance", "timeout", "heading_deg"}},
   };
   return k;
 }
@@ -153,6 +157,39 @@ MissionStep parse_step(const toml::table& t, const Where& w, const std::string& 
     if (!(s.duration_s > 0.0)) w.fail("duration_s must be > 0");
   } else if (a == "save_params") {
     s.file = resolve(text(t, "file", w, true), mission_path);
+  } else if (a == "surge") {
+    const std::optional<double> v = number(t, "surge", w);
+    if (!v || *v < -1.0 || *v > 1.0) w.fail("'surge' needs surge within -1 .. 1");
+    s.surge = *v;
+  } else if (a == "leg") {
+    s.heading_deg = number(t, "heading_deg", w);
+    if (!s.heading_deg) w.fail("'leg' needs heading_deg");
+    const std::optional<double> d = number(t, "duration_s", w);
+    if (!d || !(*d > 0.0)) w.fail("'leg' needs duration_s > 0");
+    s.duration_s = *d;
+    s.surge = number(t, "surge", w).value_or(0.5);
+    if (s.surge < -1.0 || s.surge > 1.0) w.fail("surge must be within -1 .. 1");
+    s.depth = number(t, "depth", w);
+    if (s.depth && (*s.depth < 0.0 || *s.depth > 30.0)) w.fail("depth must be within 0 .. 30 m");
+    s.turn_tolerance_deg = number(t, "turn_tolerance_deg", w).value_or(5.0);
+    s.turn_timeout = number(t, "turn_timeout", w).value_or(30.0);
+    s.settle_s = number(t, "settle_s", w).value_or(3.0);
+    if (!(s.turn_tolerance_deg > 0.0) || !(s.turn_timeout > 0.0) || s.settle_s < 0.0)
+      w.fail("turn_tolerance_deg and turn_timeout must be > 0, settle_s >= 0");
+  } else if (a == "profile") {
+    const std::optional<double> from = number(t, "from", w), to = number(t, "to", w);
+    if (!from || !to) w.fail("'profile' needs from and to (m)");
+    s.from = *from;
+    s.to = *to;
+    if (s.from < 0.0 || s.from > 30.0 || s.to < 0.0 || s.to > 30.0) w.fail("from and to must be within 0 .. 30 m");
+    s.step = number(t, "step", w).value_or(0.2);
+    s.dwell_s = number(t, "dwell_s", w).value_or(10.0);
+    s.tolerance = number(t, "tolerance", w).value_or(0.05);
+    s.timeout = number(t, "timeout", w).value_or(30.0);
+    if (!(s.step > 0.0) || s.dwell_s < 0.0 || !(s.tolerance > 0.0) || !(s.timeout > 0.0))
+      w.fail("step, tolerance and timeout must be > 0 and dwell_s >= 0");
+    if (std::abs(s.to - s.from) / s.step > 1000.0) w.fail("more than 1000 levels: make step larger");
+    s.heading_deg = number(t, "heading_deg", w);
   }
   return s;
 }
@@ -215,22 +252,58 @@ MissionResult run_mission(Station& st, const Mission& m, const std::function<boo
   bool stopped = false;
   const double t0 = st.now();
   std::optional<float> depth_sp, yaw_sp;
+  std::optional<std::int16_t> surge;  // MANUAL_CONTROL x
   double next_resend = 0.0;
-  // Steps the station, re-sending the setpoint every second.
+  // Steps the station, re-sending the setpoint and the surge every second.
   auto run_until = [&](const std::function<bool()>& done, double timeout) {
     return st.run_until([&] {
       if (stop && stop()) stopped = true;
       if (stopped) return true;
-      if ((depth_sp || yaw_sp) && st.now() >= next_resend) {
-        st.setpoint(depth_sp.value_or(std::nanf("")), yaw_sp.value_or(std::nanf("")));
+      if ((depth_sp || yaw_sp || surge) && st.now() >= next_resend) {
+        if (depth_sp || yaw_sp) st.setpoint(depth_sp.value_or(std::nanf("")), yaw_sp.value_or(std::nanf("")));
+        if (surge) st.manual_control(*surge);
         next_resend = st.now() + 1.0;
       }
       return done();
     }, timeout);
   };
+  auto set_surge = [&](double fraction) {
+    surge = static_cast<std::int16_t>(std::lround(fraction * 1000.0));
+    next_resend = st.now();
+    run_until([] { return true; }, 0.0);
+  };
+  auto wait_for = [&](double seconds) {
+    const double end = st.now() + seconds;
+    run_until([&] { return st.now() >= end; }, seconds + 1.0);
+  };
+  // Survey steps hold depth and heading: the setpoints first (the vehicle's own, when none was
+  // given), so that engaging the hold does not kick.
+  auto hold = [&]() -> std::string {
+    const VehicleState& v = st.vehicle();
+    if (v.mode() == link::Mode::depth_heading_hold) return {};
+    if (!v.armed()) return "the vehicle is not armed";
+    if (!depth_sp && v.position) depth_sp = v.position->z;
+    if (!yaw_sp && v.attitude) yaw_sp = v.attitude->yaw;
+    next_resend = st.now();
+    run_until([] { return true; }, 0.0);
+    if (!st.set_mode(link::Mode::depth_heading_hold)) return "the vehicle did not enter depth+heading hold";
+    return {};
+  };
+  auto heading_rad = [](double deg) { return std::remainder(deg * std::numbers::pi / 180.0, 2.0 * std::numbers::pi); };
+  auto heading_within = [&](double tolerance_rad) {
+    const VehicleState& v = st.vehicle();
+    return yaw_sp && v.attitude &&
+           std::abs(std::remainder(static_cast<double>(v.attitude->yaw) - static_cast<double>(*yaw_sp), 2.0 * std::numbers::pi)) <= tolerance_rad;
+  };
+  auto depth_within = [&](double target, double tolerance) {
+    const VehicleState& v = st.vehicle();
+    return v.position && std::abs(static_cast<double>(v.position->z) - target) <= tolerance;
+  };
+  std::size_t legs = 0, casts = 0;
   for (const MissionStep& s : m.steps) {
     const std::string where = fmt::format("{}:{}: step '{}'", m.path, s.line, s.action);
     auto fail = [&](const std::string& why) {
+      if (surge && *surge != 0) st.manual_control(0);  // a failed survey leaves no thrust on
       r.failure = where + ": " + (stopped ? std::string("stopped before its end (the dashboard's Stop, or a signal)") : why);
       r.duration_s = st.now() - t0;
       return r;
@@ -250,12 +323,11 @@ MissionResult run_mission(Station& st, const Mission& m, const std::function<boo
       next_resend = st.now();  // now
       run_until([] { return true; }, 0.0);
     } else if (a == "wait") {
-      const double end = st.now() + s.seconds;
-      run_until([&] { return st.now() >= end; }, s.seconds + 1.0);
+      wait_for(s.seconds);
     } else if (a == "wait_until") {
       auto near = [&] {
         const VehicleState& v = st.vehicle();
-        if (s.depth) return v.position && std::abs(static_cast<double>(v.position->z) - *s.depth) <= s.tolerance;
+        if (s.depth) return depth_within(*s.depth, s.tolerance);
         return v.attitude && std::abs(static_cast<double>(v.attitude->yaw) - *s.yaw) <= s.tolerance;
       };
       if (!run_until(near, s.timeout)) return fail(fmt::format("not within {} of the target after {} s", s.tolerance, s.timeout));
@@ -280,6 +352,51 @@ MissionResult run_mission(Station& st, const Mission& m, const std::function<boo
       if (st.vehicle().mode() != link::Mode::manual) return fail("the experiment ended in another mode than manual");
     } else if (a == "save_params") {
       if (!st.save_params(s.file)) return fail("not every parameter came back");
+    } else if (a == "surge") {
+      set_surge(s.surge);
+    } else if (a == "leg") {
+      if (s.depth) depth_sp = static_cast<float>(*s.depth);
+      yaw_sp = static_cast<float>(heading_rad(*s.heading_deg));
+      set_surge(0.0);
+      if (const std::string why = hold(); !why.empty()) return fail(why);
+      ++legs;
+      st.annotate(fmt::format("leg {}: turning to {} deg", legs, *s.heading_deg));
+      // Surging starts once heading and depth have settled: a turn's overshoot or a dive's
+      // coupling into yaw would otherwise be carried into the leg.
+      double near_since = -1.0;
+      auto settled = [&] {
+        const bool near = heading_within(s.turn_tolerance_deg * std::numbers::pi / 180.0) &&
+                          (!depth_sp || depth_within(static_cast<double>(*depth_sp), 0.05));
+        if (!near) near_since = -1.0;
+        else if (near_since < 0.0) near_since = st.now();
+        return near && st.now() - near_since >= s.settle_s;
+      };
+      if (!run_until(settled, s.turn_timeout))
+        return fail(fmt::format("heading and depth did not settle within {} deg of {} deg and 5 cm of {} m in {} s",
+                                s.turn_tolerance_deg, *s.heading_deg, depth_sp.value_or(std::nanf("")), s.turn_timeout));
+      st.annotate(fmt::format("leg {}: surge {} for {} s", legs, s.surge, s.duration_s));
+      set_surge(s.surge);
+      wait_for(s.duration_s);
+      set_surge(0.0);
+      st.annotate(fmt::format("leg {}: done", legs));
+    } else if (a == "profile") {
+      if (s.heading_deg) yaw_sp = static_cast<float>(heading_rad(*s.heading_deg));
+      set_surge(0.0);
+      if (const std::string why = hold(); !why.empty()) return fail(why);
+      ++casts;
+      const double dir = s.to >= s.from ? 1.0 : -1.0;
+      const auto levels = static_cast<int>(std::floor(std::abs(s.to - s.from) / s.step + 1e-9)) + 1;
+      for (int k = 0; k < levels; ++k) {
+        const double level = s.from + dir * k * s.step;
+        depth_sp = static_cast<float>(level);
+        next_resend = st.now();
+        st.annotate(fmt::format("profile {}: level {:.3f} m", casts, level));
+        if (!run_until([&] { return depth_within(level, s.tolerance); }, s.timeout))
+          return fail(fmt::format("not within {} m of the level {:.3f} m after {} s", s.tolerance, level, s.timeout));
+        wait_for(s.dwell_s);
+        if (stopped) break;
+      }
+      st.annotate(fmt::format("profile {}: done", casts));
     }
     if (stopped) return fail("stopped before its end (the dashboard's Stop, or a signal)");
     ++r.steps_done;

@@ -33,6 +33,7 @@ struct SimTransport::Impl {
   std::vector<std::uint8_t> tx;
   std::uint32_t now_ms = 0;
   std::uint32_t next_tick_ms = 0;
+  std::optional<double> forced_v;
 
   // fw::Vehicle sends through a plain function; the one transport running it is `current`.
   static thread_local Impl* current;
@@ -46,8 +47,9 @@ struct SimTransport::Impl {
     const fw::ms5837::Reading r{water_temp_centi_c, static_cast<std::int32_t>(std::lround(mbar * 10.0))};
     fw.depth_sample(true, r, 1, 1);
     const vehicle::State& x = sim.state();
-    fw.turbidity_sample(static_cast<std::uint16_t>(
-        turbidity.sample(water.ntu(x.north, x.east, x.z), fw.loop_period_ms() * 1e-3)));
+    int adc = turbidity.sample(water.ntu(x.north, x.east, x.z), fw.loop_period_ms() * 1e-3);
+    if (forced_v) adc = static_cast<int>(std::lround(std::clamp(*forced_v / opt.turbidity_sensor.adc_reference_v, 0.0, 1.0) * 1023.0));
+    fw.turbidity_sample(static_cast<std::uint16_t>(adc));
     const fw::Thrust u = fw.step(now_ms);
     sim.set_commands({u.vertical, u.left, u.right});
     fw.send_telemetry(now_ms);
@@ -97,5 +99,12 @@ std::string SimTransport::describe() const {
 }
 
 std::optional<vehicle::Truth> SimTransport::truth() const { return impl_->sim.truth(); }
+
+std::optional<double> SimTransport::true_turbidity_ntu() const {
+  const vehicle::State& x = impl_->sim.state();
+  return impl_->water.ntu(x.north, x.east, x.z);
+}
+
+void SimTransport::force_turbidity_volts(std::optional<double> v) { impl_->forced_v = v; }
 
 }  // namespace microrov::station

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <thread>
 
+#include "microrov/link/vehicle_flags.hpp"
 #include "microrov/station/telemetry_log.hpp"
 #include "microrov/vehicle/record.hpp"
 
@@ -29,7 +30,7 @@ std::optional<link::Mode> VehicleState::mode() const {
   return std::nullopt;
 }
 
-Station::Station(Transport& t, StationOptions opt) : t_(t), opt_(opt), sender_(opt.sysid, opt.compid) {}
+Station::Station(Transport& t, StationOptions opt) : t_(t), opt_(opt), sender_(opt.sysid, opt.compid), dr_(opt_.model) {}
 
 Station::~Station() = default;
 
@@ -107,11 +108,14 @@ void Station::on_frame(const link::Frame& f) {
     v_.attitude = att;
   } else if (link::decode(f, pos)) {
     v_.position = pos;
-    if (log_) log_->sample(v_, t_.truth());
+    on_position();
+    if (log_) log_->sample(v_, t_.truth(), t_.true_turbidity_ntu());
   } else if (link::decode(f, servo)) {
     v_.servo = servo;
   } else if (link::decode(f, nv)) {
-    v_.named[text_of(nv.name)] = nv.value;
+    const std::string name = text_of(nv.name);
+    v_.named[name] = nv.value;
+    if (name == "turb") turbidity_since_position_ = true;
   } else if (link::decode(f, pv)) {
     const std::string id = text_of(pv.param_id);
     v_.params[id] = pv.param_value;
@@ -126,6 +130,37 @@ void Station::on_frame(const link::Frame& f) {
     events_.push_back("vehicle: " + text);
     if (log_) log_->event(now(), "vehicle: " + text);
   }
+}
+
+void Station::on_position() {
+  const auto flags = v_.named.find("flags");
+  const bool rail = flags != v_.named.end() && (static_cast<unsigned>(flags->second) & link::flag_turb_rail) != 0;
+  const TurbidityStatus before = v_.turbidity_status;
+  if (turbidity_since_position_ && !rail) {
+    v_.turbidity_ntu = v_.named.at("turb");
+    v_.turbidity_status = TurbidityStatus::ok;
+  } else {
+    v_.turbidity_ntu.reset();
+    v_.turbidity_status = rail ? TurbidityStatus::rail : TurbidityStatus::none;
+  }
+  turbidity_since_position_ = false;
+  if (v_.turbidity_status == TurbidityStatus::rail && before != TurbidityStatus::rail) {
+    events_.push_back("turbidity sensor at a rail");
+    if (log_) log_->event(now(), "turbidity sensor at a rail");
+  } else if (before == TurbidityStatus::rail && v_.turbidity_status == TurbidityStatus::ok) {
+    events_.push_back("turbidity sensor back");
+    if (log_) log_->event(now(), "turbidity sensor back");
+  }
+  if (v_.servo && v_.attitude) {
+    // SERVO_OUTPUT_RAW: servo2 left, servo3 right, 1500 + the command in units.
+    dr_.update(v_.position->time_boot_ms * 1e-3, v_.servo->servo_raw[1] - 1500.0, v_.servo->servo_raw[2] - 1500.0,
+               v_.attitude->yaw, v_.position->z);
+    v_.track = PlanarTrack{dr_.north_m(), dr_.east_m(), dr_.speed_m_s()};
+  }
+}
+
+void Station::annotate(const std::string& what) {
+  if (log_) log_->event(now(), what);
 }
 
 void Station::note_request(const std::string& key) { pending_[key] = now(); }
@@ -170,6 +205,15 @@ void Station::command(std::uint16_t cmd, float p1, float p2, float p3, float p4)
 void Station::setpoint(float depth_m, float yaw_rad) {
   send(link::depth_yaw_target(depth_m, yaw_rad, vehicle_sysid, vehicle_compid,
                               static_cast<std::uint32_t>(std::llround(now() * 1000.0))));
+}
+
+void Station::manual_control(std::int16_t x, std::int16_t z, std::int16_t r) {
+  link::ManualControl m;
+  m.x = x;
+  m.z = z;
+  m.r = r;
+  m.target = vehicle_sysid;
+  send(m);
 }
 
 void Station::param_set(const std::string& id, float value) {

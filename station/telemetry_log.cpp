@@ -35,6 +35,14 @@ const std::vector<std::string>& measured_columns() {
                                              "u_heave", "u_yaw", "yaw_rate_rad_s"};
   return c;
 }
+
+const std::vector<std::string>& survey_columns() {
+  static const std::vector<std::string> c = {"u_surge", "north_m", "east_m", "turbidity_ntu", "turbidity_status"};
+  return c;
+}
+
+// An empty field for a value the vehicle did not give.
+std::string field(std::optional<double> v) { return v && std::isfinite(*v) ? fmt::format(",{:.9g}", *v) : std::string(","); }
 }  // namespace
 
 TelemetryLog::TelemetryLog(const std::string& dir, bool with_truth, const std::string& prefix)
@@ -76,12 +84,8 @@ void TelemetryLog::open_set() {
   if (!csv_) throw std::runtime_error(dir_ + ": no free log name for " + prefix_ + "-" + stamp);
   files_.push_back(csv_path_);
   files_.push_back(tlog_path_);
-  std::vector<std::string> cols = measured_columns();
-  if (with_truth_) {
-    const std::vector<std::string>& all = vehicle::telemetry_columns();
-    cols.insert(cols.end(), all.begin() + static_cast<std::ptrdiff_t>(measured_columns().size()), all.end());
-  }
   std::string header;
+  const std::vector<std::string> cols = columns(with_truth_);
   for (const std::string& c : cols) header += (header.empty() ? "" : ",") + c;
   header += "\n";
   if (std::fputs(header.c_str(), csv_) < 0 || std::fflush(csv_) != 0)
@@ -89,7 +93,19 @@ void TelemetryLog::open_set() {
   last_t_ = -1.0;
 }
 
-void TelemetryLog::sample(const VehicleState& v, const std::optional<vehicle::Truth>& truth) {
+std::vector<std::string> TelemetryLog::columns(bool with_truth) {
+  std::vector<std::string> cols = measured_columns();
+  cols.insert(cols.end(), survey_columns().begin(), survey_columns().end());
+  if (with_truth) {
+    const std::vector<std::string>& all = vehicle::telemetry_columns();
+    cols.insert(cols.end(), all.begin() + static_cast<std::ptrdiff_t>(measured_columns().size()), all.end());
+    cols.insert(cols.end(), {"north_true_m", "east_true_m", "turbidity_true_ntu"});
+  }
+  return cols;
+}
+
+void TelemetryLog::sample(const VehicleState& v, const std::optional<vehicle::Truth>& truth,
+                          std::optional<double> true_turbidity_ntu) {
   if (!csv_ || !v.position || !v.attitude) return;
   static const char* needed[] = {"depth_sp", "yaw_sp", "u_heave", "u_yaw"};
   for (const char* n : needed)
@@ -101,10 +117,18 @@ void TelemetryLog::sample(const VehicleState& v, const std::optional<vehicle::Tr
   std::string row = fmt::format("{:.3f},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", t, v.position->z,
                                 v.attitude->yaw, v.named.at("depth_sp"), v.named.at("yaw_sp"), v.named.at("u_heave"),
                                 v.named.at("u_yaw"), v.attitude->yawspeed);
+  row += field(v.servo ? std::optional<double>((v.servo->servo_raw[1] + v.servo->servo_raw[2]) / 2.0 - 1500.0) : std::nullopt);
+  row += field(v.track ? std::optional<double>(v.track->north_m) : std::nullopt);
+  row += field(v.track ? std::optional<double>(v.track->east_m) : std::nullopt);
+  row += field(v.turbidity_ntu ? std::optional<double>(*v.turbidity_ntu) : std::nullopt);
+  row += fmt::format(",{}", static_cast<int>(v.turbidity_status));
   if (with_truth_ && truth) {
-    row += fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", truth->depth_m, truth->yaw_rad,
+    row += fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", truth->depth_m, truth->yaw_rad,
                        truth->heave_velocity_m_s, truth->yaw_rate_rad_s, truth->thrust_vertical_n, truth->thrust_left_n,
-                       truth->thrust_right_n);
+                       truth->thrust_right_n, truth->north_m, truth->east_m);
+    row += field(true_turbidity_ntu);
+  } else if (with_truth_) {
+    row += std::string(columns(true).size() - columns(false).size(), ',');  // the truth not known: empty fields
   }
   row += "\n";
   if (std::fputs(row.c_str(), csv_) < 0 || std::fflush(csv_) != 0)

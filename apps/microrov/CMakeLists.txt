@@ -12,7 +12,8 @@ add_executable(microrov
   reproduce_results.cpp
   reproduce_report.cpp
   fil.cpp
-  station.cpp)
+  station.cpp
+  survey.cpp)
 target_link_libraries(microrov PRIVATE microrov::lti microrov::sysid microrov::vehicle microrov::tune microrov::report microrov::fil microrov::station CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 microrov_warnings(microrov)
 # CLI11, nlohmann-json and Eigen (through lti) are header-heavy: parse them once for all the

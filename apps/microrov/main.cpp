@@ -13,6 +13,7 @@
 #include "reproduce.hpp"
 #include "simulate.hpp"
 #include "station.hpp"
+#include "survey.hpp"
 #include "tune.hpp"
 
 int main(int argc, char** argv) {
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   microrov::cli::add_reproduce(app);
   microrov::cli::add_fil(app);
   microrov::cli::add_station(app);
+  microrov::cli::add_survey(app);
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))

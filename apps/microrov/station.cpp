@@ -15,6 +15,7 @@
 #include "microrov/station/serial_transport.hpp"
 #include "microrov/station/sim_transport.hpp"
 #include "microrov/station/station.hpp"
+#include "microrov/station/survey.hpp"
 #include "microrov/station/telemetry_log.hpp"
 #include "microrov/station/udp_relay.hpp"
 
@@ -34,6 +35,7 @@ struct StationArgs {
   std::uint64_t seed = 1;
   std::vector<std::string> gains;
   std::string save_params, udp, http, token, assets;
+  std::string config, survey;
   bool json = false, quiet = false;
 };
 
@@ -66,15 +68,26 @@ void run(const StationArgs& a) {
     }
   }
 
+  vehicle::VehicleParams params = vehicle::default_params();
+  if (!a.config.empty()) {
+    try {
+      params = vehicle::load_config(a.config);
+    } catch (const std::exception& e) {
+      throw InputError(std::string("--config: ") + e.what());
+    }
+  }
+
   std::unique_ptr<station::Transport> t;
   if (a.sim) {
     station::SimTransportOptions o;
+    o.params = params;
     o.seed = a.seed;
     o.start_depth_m = a.depth;
     t = std::make_unique<station::SimTransport>(o);
   } else if (a.fil) {
     station::FilTransportOptions o;
     o.elf = a.elf;
+    o.params = params;
     o.seed = a.seed;
     o.start_depth_m = a.depth;
     try {
@@ -90,6 +103,7 @@ void run(const StationArgs& a) {
     }
   }
   station::StationOptions so;
+  so.model = params;
   // A mission or a fixed run goes as fast as the host allows; an open-ended one or one with the
   // dashboard (an operator watching) in real time.
   so.speed = a.speed >= 0.0 ? a.speed : ((mission || a.duration > 0.0) && a.http.empty() ? 0.0 : 1.0);
@@ -222,7 +236,20 @@ void run(const StationArgs& a) {
                          {"failure", failure},
                          {"link", link_json(lr)},
                          {"duration_s", st.now()}};
-  const nlohmann::json written = log.close(meta);
+  if (auto* fil = dynamic_cast<station::FilTransport*>(t.get())) {
+    const fil::CycleStats c = fil->control_step_cycles();
+    meta["firmware"] = {{"control_step_cycles", {{"max", c.max}, {"mean", c.mean}, {"steps", c.steps}}},
+                        {"resets", fil->resets()},
+                        {"emulated_s_per_wall_s", fil->emulated_s_per_wall_s()}};
+  }
+  nlohmann::json written = log.close(meta);
+  if (!a.survey.empty()) {
+    // The survey product from this run's log (the last set, after a reboot).
+    const station::SurveyResult sr = station::make_survey(log.csv_path(), a.survey);
+    written["survey"] = sr.summary;
+    if (!a.quiet && !a.json) say(fmt::format("survey: {} readings ({} at a rail, {} missing), {} profile bins, track {:.1f} m -> {}",
+                                             sr.readings, sr.rail, sr.missing, sr.profile.size(), sr.track_length_m, a.survey));
+  }
   if (a.json) {
     std::cout << written.dump(2) << "\n";
   } else if (!a.quiet) {
@@ -230,6 +257,11 @@ void run(const StationArgs& a) {
                lr.frames, lr.lost, lr.crc_errors, lr.bytes_dropped, lr.sent, lr.latency_mean_ms, lr.latency_max_ms,
                lr.latency_samples, lr.link_losses);
     fmt::print("log: {} ({} rows), {}\n", log.csv_path(), log.rows(), log.tlog_path());
+    if (written.contains("firmware")) {
+      const nlohmann::json& c = written["firmware"]["control_step_cycles"];
+      fmt::print("firmware: control step max {} cycles, mean {:.0f} ({} steps); {} resets\n", c["max"].get<std::uint64_t>(),
+                 c["mean"].get<double>(), c["steps"].get<std::uint64_t>(), written["firmware"]["resets"].get<int>());
+    }
   }
   if (!failure.empty()) throw std::runtime_error(failure);
 }
@@ -258,6 +290,8 @@ void add_station(CLI::App& app) {
   sub->add_option("--http", a->http, "Serve the live dashboard on [HOST:]PORT (e.g. 127.0.0.1:8080; another host needs --token)");
   sub->add_option("--token", a->token, "--http: every request must carry this token (the URL printed has it)");
   sub->add_option("--assets", a->assets, "--http: the page's directory (default: the one this build installed)");
+  sub->add_option("--config", a->config, "Vehicle TOML: the simulated vehicle (--sim) and the dead reckoning's model (default: the built-in MicroROV)");
+  sub->add_option("--survey", a->survey, "After the run, write the survey product (CSV, profile, figures) of its log to this directory");
   sub->add_flag("--json", a->json, "Print a JSON summary (what the log's sidecar holds)");
   sub->add_flag("--quiet", a->quiet, "No progress on stderr");
   sub->callback([a] { run(*a); });

@@ -64,7 +64,10 @@ TEST(StationCli, ScenarioOneMissionHeadlessThenIdentifyReadsTheLog) {
   EXPECT_EQ(files_with(dir + "/log", ".json").size(), 1u);
   const std::vector<std::string> rows = lines_of(slurp(csv[0]));
   ASSERT_GT(rows.size(), 1000u);  // 110 s at 10 Hz
-  EXPECT_EQ(rows[0].rfind("t,depth_m,yaw_rad,depth_sp_m,yaw_sp_rad,u_heave,u_yaw,yaw_rate_rad_s,depth_true_m", 0), 0u);
+  EXPECT_EQ(rows[0],
+            "t,depth_m,yaw_rad,depth_sp_m,yaw_sp_rad,u_heave,u_yaw,yaw_rate_rad_s,u_surge,north_m,east_m,turbidity_ntu,"
+            "turbidity_status,depth_true_m,yaw_true_rad,heave_velocity_true_m_s,yaw_rate_true_rad_s,thrust_vertical_n,"
+            "thrust_left_n,thrust_right_n,north_true_m,east_true_m,turbidity_true_ntu");
   const nlohmann::json params = nlohmann::json::parse(slurp(dir + "/params.json"));
   EXPECT_FLOAT_EQ(params.at("HV_KP").get<float>(), 750.85f);
   EXPECT_FLOAT_EQ(params.at("YAW_KP").get<float>(), 147.80f);

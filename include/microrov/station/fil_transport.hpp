@@ -4,15 +4,19 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "microrov/fil/cycle_probe.hpp"
 #include "microrov/station/transport.hpp"
+#include "microrov/vehicle/params.hpp"
 
 namespace microrov::station {
 
 struct FilTransportOptions {
   std::string elf;  // empty: the firmware this build produced
+  std::optional<vehicle::VehicleParams> params;  // default: the built-in vehicle
   std::uint64_t seed = 1;
   double start_depth_m = 0.5;
   double start_yaw_rad = 0.0;
@@ -30,9 +34,12 @@ class FilTransport final : public Transport {
   bool real_time() const override { return false; }
   std::string describe() const override;
   std::optional<vehicle::Truth> truth() const override;
+  std::optional<double> true_turbidity_ntu() const override;
+  void force_turbidity_volts(std::optional<double> v);  // fil::Rig::force_turbidity_volts
   // Emulator health for the station's report.
   int resets() const;
   double emulated_s_per_wall_s() const;
+  fil::CycleStats control_step_cycles() const;  // the firmware's control step (GPIOR0 probe)
 
  private:
   struct Impl;

@@ -4,6 +4,7 @@
 // locking is here.
 #pragma once
 
+#include <array>
 #include <deque>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -44,7 +45,9 @@ class LiveState {
   std::deque<nlohmann::json> commands_;
   // Series (loop thread only until copied into the snapshot).
   double window_s_;
-  std::deque<std::array<double, 7>> series_;  // t, depth, depth_sp, yaw, yaw_sp, u_heave, u_yaw
+  // t, depth, depth_sp, yaw, yaw_sp, u_heave, u_yaw, turbidity, north, east
+  using Row = std::array<double, 10>;
+  std::deque<Row> series_;
   std::deque<std::string> events_;
   double last_t_ = -1.0, last_build_ = -1.0;
 };

@@ -14,6 +14,18 @@
 //                          mode; the step ends when the vehicle is back in manual
 //   action = "save_params" file = "params.json" (every parameter, read back)
 //
+// Survey steps (they engage depth+heading hold when the vehicle is in another mode):
+//   action = "surge"       surge = -1 .. 1 (MANUAL_CONTROL x / 1000: the rear pair's common
+//                          mode as a fraction of full; re-sent every second)
+//   action = "leg"         heading_deg = from North, duration_s, surge (0.5), depth = m (default:
+//                          the depth setpoint in force), turn_tolerance_deg (5), settle_s (3),
+//                          turn_timeout (30): turns on the spot to the heading and depth, waits
+//                          until both have stayed within turn_tolerance_deg and 5 cm for
+//                          settle_s, runs at the surge for duration_s, then stops the surge
+//   action = "profile"     from = m, to = m, step = m (0.2), dwell_s (10), tolerance (0.05),
+//                          timeout (30 per level), heading_deg (default: the one in force): a
+//                          vertical cast in depth steps, holding each level for dwell_s
+//
 // A step fails when the vehicle refuses it, does not confirm it, or a wait_until times out; the
 // mission then stops there. Relative file names are taken from the mission file's directory.
 #pragma once
@@ -42,6 +54,10 @@ struct MissionStep {
   std::optional<double> ff;
   int profile = 0, axis = 0;  // EXP_PROFILE, EXP_AXIS
   double amplitude = 100.0, step_s = 1.0, duration_s = 60.0, seed = 1.0;
+  // survey steps
+  std::optional<double> heading_deg;
+  double surge = 0.5, turn_tolerance_deg = 5.0, turn_timeout = 30.0, settle_s = 3.0;
+  double from = 0.0, to = 0.0, step = 0.2, dwell_s = 10.0;
 };
 
 struct Mission {

@@ -35,6 +35,10 @@ class SimTransport final : public Transport {
   bool real_time() const override { return false; }
   std::string describe() const override;
   std::optional<vehicle::Truth> truth() const override;
+  std::optional<double> true_turbidity_ntu() const override;
+  // Holds the turbidity sensor's output at this voltage (a rail: a stuck or shorted sensor);
+  // none gives it back to the water.
+  void force_turbidity_volts(std::optional<double> v);
 
  private:
   struct Impl;

@@ -14,7 +14,9 @@
 
 #include "microrov/link/link.hpp"
 #include "microrov/link/link_stats.hpp"
+#include "microrov/station/dead_reckoning.hpp"
 #include "microrov/station/transport.hpp"
+#include "microrov/vehicle/config.hpp"
 
 namespace microrov::station {
 
@@ -27,6 +29,15 @@ struct StationOptions {
   double link_timeout_s = 3.0;  // no vehicle HEARTBEAT this long: the link is lost
   double step_s = 0.01;         // the station's loop period
   double speed = 0.0;           // simulated links: 1 = real time, 0 = as fast as the host allows
+  vehicle::VehicleParams model = vehicle::default_params();  // the dead reckoning's surge model
+};
+
+// The turbidity reading at a LOCAL_POSITION_NED: a number, the sensor at a rail (flags bit 10:
+// the vehicle withholds the number), or no reading since the previous one. Logged as 0, 1, 2.
+enum class TurbidityStatus { ok = 0, rail = 1, none = 2 };
+
+struct PlanarTrack {
+  double north_m = 0.0, east_m = 0.0, speed_m_s = 0.0;
 };
 
 // The vehicle as its telemetry describes it: the latest of each message.
@@ -39,6 +50,12 @@ struct VehicleState {
   std::map<std::string, float> params;  // PARAM_VALUE by id
   std::uint16_t param_count = 0;        // as the vehicle reports it
   std::vector<std::string> statustext;
+  // Updated with each LOCAL_POSITION_NED: the turbidity that came since the previous one (none
+  // when the vehicle sent none: a rail, a sensor not fitted), and the dead-reckoned track (once
+  // SERVO_OUTPUT_RAW has shown the thrusters).
+  std::optional<float> turbidity_ntu;
+  TurbidityStatus turbidity_status = TurbidityStatus::none;
+  std::optional<PlanarTrack> track;
   bool armed() const { return heartbeat && heartbeat->armed(); }
   std::optional<link::Mode> mode() const;
 };
@@ -71,6 +88,9 @@ class Station {
   // ---- commands (sent now; the confirming helpers wait for the vehicle's answer) ----
   void command(std::uint16_t cmd, float p1 = 0, float p2 = 0, float p3 = 0, float p4 = 0);
   void setpoint(float depth_m, float yaw_rad);
+  // MANUAL_CONTROL: x forward (surge), r clockwise, +-1000; z 0..1000 with 500 neutral, up
+  // positive. In the hold modes the vehicle closes heave and yaw itself and uses only x.
+  void manual_control(std::int16_t x, std::int16_t z = 500, std::int16_t r = 0);
   void param_set(const std::string& id, float value);
   void param_request(const std::string& id);
   void param_request_list();
@@ -92,6 +112,8 @@ class Station {
   void go_silent(double seconds) { silent_until_ = now() + seconds; }
 
   void set_log(TelemetryLog* log) { log_ = log; }
+  // An event in the log's sidecar (a mission's legs and levels), at the link time now.
+  void annotate(const std::string& what);
   const VehicleState& vehicle() const { return v_; }
   VehicleState& vehicle() { return v_; }
   LinkReport link() const;
@@ -111,6 +133,7 @@ class Station {
   template <typename Msg>
   void send(const Msg& m);
   void on_frame(const link::Frame& f);
+  void on_position();  // turbidity status and dead reckoning at each LOCAL_POSITION_NED
   void pace();
   void note_request(const std::string& key);
   void note_reply(const std::string& key);
@@ -136,6 +159,8 @@ class Station {
   double latency_sum_ms_ = 0.0, latency_max_ms_ = 0.0;
   std::uint64_t latency_n_ = 0;
   double pace_wall0_ = -1.0, pace_link0_ = 0.0;
+  DeadReckoning dr_;
+  bool turbidity_since_position_ = false;
 };
 
 }  // namespace microrov::station

@@ -1,6 +1,10 @@
 // The station's logs, one set per run under a directory, never overwriting: STEM.csv (a row per
 // LOCAL_POSITION_NED with the columns `microrov simulate` writes, so a pool log feeds
-// `microrov identify` unchanged; the truth columns only when the vehicle is simulated), STEM.tlog
+// `microrov identify` unchanged, then the survey's: the rear pair's common mode u_surge, the
+// dead-reckoned north_m and east_m, turbidity_ntu (empty unless a reading came) and
+// turbidity_status (0 reading, 1 sensor at a rail, 2 no reading); the truth columns, the
+// simulator's and north_true_m, east_true_m, turbidity_true_ntu, only when the vehicle is
+// simulated), STEM.tlog
 // (every MAVLink frame either way, each after its 64-bit big-endian UNIX time in microseconds:
 // the tlog convention of MAVProxy and QGroundControl) and, when the run ends, STEM.json (what
 // ran, the link statistics and the events). The CSV is flushed after every row and the tlog at
@@ -31,7 +35,10 @@ class TelemetryLog {
 
   // A CSV row from the latest telemetry (skipped until every measured column has a value). A
   // vehicle clock that goes back (a reboot) starts a new set of files.
-  void sample(const VehicleState& v, const std::optional<vehicle::Truth>& truth);
+  void sample(const VehicleState& v, const std::optional<vehicle::Truth>& truth,
+              std::optional<double> true_turbidity_ntu = std::nullopt);
+  // The CSV's columns, with or without the truth.
+  static std::vector<std::string> columns(bool with_truth);
   void raw(const std::uint8_t* frame, std::size_t n);  // one MAVLink frame, sent or received
   void event(double t, const std::string& what);
   // Writes STEM.json (atomically) with this metadata plus the files and events; closes; returns

@@ -31,6 +31,8 @@ class Transport {
   virtual std::string describe() const = 0;
   // The simulated vehicle's true state, for the log's truth columns; none for a real one.
   virtual std::optional<vehicle::Truth> truth() const { return std::nullopt; }
+  // The simulated water's turbidity at the vehicle's true position, NTU; none for a real one.
+  virtual std::optional<double> true_turbidity_ntu() const { return std::nullopt; }
 };
 
 }  // namespace microrov::station
