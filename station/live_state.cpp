@@ -72,7 +72,8 @@ nlohmann::json LiveState::build(const Station& st, const MissionStatus& mission)
                 {"gyro_fault", (flags & link::flag_gyro_fault) != 0},
                 {"ascending", (flags & link::flag_ascending) != 0},
                 {"reset_watchdog", (flags & link::flag_reset_watchdog) != 0},
-                {"turbidity_rail", (flags & link::flag_turb_rail) != 0}};
+                {"turbidity_rail", (flags & link::flag_turb_rail) != 0},
+                {"turbidity_below_zero", (flags & link::flag_turb_range) != 0}};
   j["link"] = {{"frames", l.frames}, {"lost", l.lost}, {"crc_errors", l.crc_errors}, {"bytes_dropped", l.bytes_dropped},
                {"sent", l.sent},     {"latency_ms", {{"mean", l.latency_mean_ms}, {"max", l.latency_max_ms}, {"samples", l.latency_samples}}},
                {"link_losses", l.link_losses}};
@@ -87,7 +88,7 @@ nlohmann::json LiveState::build(const Station& st, const MissionStatus& mission)
   veh["u_yaw"] = named("u_yaw");
   veh["servo"] = v.servo ? nlohmann::json({v.servo->servo_raw[0], v.servo->servo_raw[1], v.servo->servo_raw[2]})
                          : nlohmann::json(nullptr);
-  static const char* status_names[] = {"ok", "rail", "none"};
+  static const char* status_names[] = {"ok", "rail", "none", "below_zero"};
   veh["turbidity_ntu"] = v.turbidity_ntu ? finite_or_null(*v.turbidity_ntu) : nlohmann::json(nullptr);
   veh["turbidity_status"] = status_names[static_cast<int>(v.turbidity_status)];
   veh["north_m"] = v.track ? finite_or_null(v.track->north_m) : nlohmann::json(nullptr);

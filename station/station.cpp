@@ -134,23 +134,26 @@ void Station::on_frame(const link::Frame& f) {
 
 void Station::on_position() {
   const auto flags = v_.named.find("flags");
-  const bool rail = flags != v_.named.end() && (static_cast<unsigned>(flags->second) & link::flag_turb_rail) != 0;
+  const unsigned bits = flags == v_.named.end() ? 0u : static_cast<unsigned>(flags->second);
+  const bool rail = (bits & link::flag_turb_rail) != 0, below_zero = (bits & link::flag_turb_range) != 0;
   const TurbidityStatus before = v_.turbidity_status;
-  if (turbidity_since_position_ && !rail) {
+  if (turbidity_since_position_ && !rail && !below_zero) {
     v_.turbidity_ntu = v_.named.at("turb");
     v_.turbidity_status = TurbidityStatus::ok;
   } else {
     v_.turbidity_ntu.reset();
-    v_.turbidity_status = rail ? TurbidityStatus::rail : TurbidityStatus::none;
+    v_.turbidity_status = rail ? TurbidityStatus::rail : (below_zero ? TurbidityStatus::below_zero : TurbidityStatus::none);
   }
   turbidity_since_position_ = false;
-  if (v_.turbidity_status == TurbidityStatus::rail && before != TurbidityStatus::rail) {
-    events_.push_back("turbidity sensor at a rail");
-    if (log_) log_->event(now(), "turbidity sensor at a rail");
-  } else if (before == TurbidityStatus::rail && v_.turbidity_status == TurbidityStatus::ok) {
-    events_.push_back("turbidity sensor back");
-    if (log_) log_->event(now(), "turbidity sensor back");
-  }
+  auto event = [&](const char* what) {
+    events_.push_back(what);
+    if (log_) log_->event(now(), what);
+  };
+  const TurbidityStatus now_is = v_.turbidity_status;
+  if (now_is != before && now_is == TurbidityStatus::rail) event("turbidity sensor at a rail");
+  if (now_is != before && now_is == TurbidityStatus::below_zero) event("turbidity sensor below its zero");
+  if (now_is == TurbidityStatus::ok && (before == TurbidityStatus::rail || before == TurbidityStatus::below_zero))
+    event("turbidity sensor back");
   if (v_.servo && v_.attitude) {
     // SERVO_OUTPUT_RAW: servo2 left, servo3 right, 1500 + the command in units.
     dr_.update(v_.position->time_boot_ms * 1e-3, v_.servo->servo_raw[1] - 1500.0, v_.servo->servo_raw[2] - 1500.0,

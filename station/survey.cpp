@@ -128,6 +128,7 @@ SurveyResult make_survey(const std::string& log_csv, const std::string& out_dir,
     const bool ok = status[i] == 0.0 && std::isfinite(ntu[i]);
     if (ok) ++r.readings;
     else if (status[i] == 1.0) ++r.rail;
+    else if (status[i] == 3.0) ++r.below_zero;
     else ++r.missing;
     if (std::isfinite(x[i]) && std::isfinite(y[i])) {
       if (std::isfinite(last_x)) run += std::hypot(x[i] - last_x, y[i] - last_y);
@@ -195,7 +196,7 @@ SurveyResult make_survey(const std::string& log_csv, const std::string& out_dir,
                   {"min_bin_readings", opt.min_bin_readings}};
   j["rows"] = r.rows;
   j["readings"] = r.readings;
-  j["flagged"] = {{"rail", r.rail}, {"no_reading", r.missing}};
+  j["flagged"] = {{"rail", r.rail}, {"below_zero", r.below_zero}, {"no_reading", r.missing}};
   j["track_length_m"] = r.track_length_m;
   j["track_end_m"] = {{"x", finite_or_null(last_x)}, {"y", finite_or_null(last_y)}};
   nlohmann::json prof = nlohmann::json::array();

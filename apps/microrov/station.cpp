@@ -247,8 +247,8 @@ void run(const StationArgs& a) {
     // The survey product from this run's log (the last set, after a reboot).
     const station::SurveyResult sr = station::make_survey(log.csv_path(), a.survey);
     written["survey"] = sr.summary;
-    if (!a.quiet && !a.json) say(fmt::format("survey: {} readings ({} at a rail, {} missing), {} profile bins, track {:.1f} m -> {}",
-                                             sr.readings, sr.rail, sr.missing, sr.profile.size(), sr.track_length_m, a.survey));
+    if (!a.quiet && !a.json) say(fmt::format("survey: {} readings ({} at a rail, {} below zero, {} missing), {} profile bins, track {:.1f} m -> {}",
+                                             sr.readings, sr.rail, sr.below_zero, sr.missing, sr.profile.size(), sr.track_length_m, a.survey));
   }
   if (a.json) {
     std::cout << written.dump(2) << "\n";

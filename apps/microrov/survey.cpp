@@ -34,8 +34,8 @@ void run(const SurveyArgs& a) {
     std::cout << r.summary.dump(2) << "\n";
     return;
   }
-  fmt::print("{}: {} rows, {} turbidity readings, {} at a rail, {} without a reading; track {:.1f} m\n", a.log, r.rows,
-             r.readings, r.rail, r.missing, r.track_length_m);
+  fmt::print("{}: {} rows, {} turbidity readings, {} at a rail, {} below the sensor's zero, {} without a reading; track {:.1f} m\n",
+             a.log, r.rows, r.readings, r.rail, r.below_zero, r.missing, r.track_length_m);
   fmt::print("{:>8} {:>6} {:>10} {:>9}{}\n", "depth_m", "n", "mean_NTU", "std_NTU", r.summary.contains("truth") ? "  true_NTU" : "");
   for (const station::ProfileBin& b : r.profile)
     fmt::print("{:8.2f} {:6} {:10.3f} {:9.3f}{}\n", b.depth_m, b.n, b.mean_ntu, b.std_ntu,

@@ -109,6 +109,8 @@ class Vehicle {
     if (++turb_n_ < turb_window) return;
     turb_at_rail_ = turb_window_rail_;
     turb_ntu_ = (static_cast<float>(turb_sum_) * (5.0f / (1023.0f * turb_window)) - params_[p_turb_ofs_v]) * params_[p_turb_ntu_v];
+    // Below the sensor's zero output: a fault or a wrong calibration, not water clearer than clear.
+    turb_below_zero_ = control::greater_than_nonnegative(-turb_ntu_, 1.0f);
     turb_valid_ = true;
     turb_sum_ = 0;
     turb_n_ = 0;
@@ -240,6 +242,7 @@ class Vehicle {
   bool reboot_ = false;
   bool turb_valid_ = false;  // a whole window seen
   bool turb_at_rail_ = false;
+  bool turb_below_zero_ = false;
   bool turb_window_rail_ = false;
   uint8_t turb_n_ = 0;
   uint16_t turb_sum_ = 0;
@@ -303,6 +306,7 @@ inline uint16_t Vehicle::flags(uint32_t now_ms) const {
   if (heading_.bias_valid()) f |= link::flag_bias_valid;
   if (sup_.link_ok(now_ms, hb_timeout_ms())) f |= link::flag_link_ok;
   if (turb_at_rail_) f |= link::flag_turb_rail;
+  if (turb_below_zero_) f |= link::flag_turb_range;
   return f;
 }
 
@@ -536,7 +540,7 @@ inline void Vehicle::send_telemetry(uint32_t now_ms) {
         send_named(nv_u_yaw, mimo().u_yaw(), now_ms);
         send_named(nv_depth_sp, depth_sp_, now_ms);
         send_named(nv_yaw_sp, yaw_sp_, now_ms);
-        if (turb_valid_ && !turb_at_rail_) send_named(nv_turb, turb_ntu_, now_ms);
+        if (turb_valid_ && !turb_at_rail_ && !turb_below_zero_) send_named(nv_turb, turb_ntu_, now_ms);
         break;
       }
       default:

@@ -464,6 +464,34 @@ TEST(Vehicle, ManualSticksMapToThrusters) {
   EXPECT_FLOAT_EQ(u.right, 150.0f);
 }
 
+// Survey legs: in depth+heading hold the stick's x is the rear pair's common mode (surge) and the
+// heading loop's differential comes first when a thruster would saturate.
+TEST(Vehicle, SurgeInTheHoldModesGivesWayToTheHeadingLoop) {
+  auto fly = [](int16_t x) {
+    Rig r;
+    bring_up(r, Mode::depth_heading_hold);
+    mlink::ManualControl m;
+    m.x = x;
+    m.z = 500;
+    m.target = 1;
+    r.send(m);
+    r.setpoint(r.v.depth_setpoint(), r.v.yaw_setpoint() + 0.5f);  // a turn: the yaw loop asks for a differential
+    return r.tick();
+  };
+  const fw::Thrust still = fly(0), half = fly(500), full = fly(1000);
+  const float diff = (still.left - still.right) / 2.0f;
+  ASSERT_GT(std::abs(diff), 20.0f);
+  ASSERT_LT(std::abs(diff), 150.0f);
+  // Half surge (150 units) fits beside it: the common mode is the stick's.
+  EXPECT_NEAR((half.left + half.right) / 2.0f, 150.0f, 1e-3f);
+  EXPECT_NEAR((half.left - half.right) / 2.0f, diff, 1e-3f);
+  // Full surge (300 units) does not: the surge gives way, the differential stays whole.
+  EXPECT_NEAR(std::max(std::abs(full.left), std::abs(full.right)), 300.0f, 1e-3f);
+  EXPECT_NEAR((full.left - full.right) / 2.0f, diff, 1e-3f);
+  EXPECT_NEAR((full.left + full.right) / 2.0f, 300.0f - std::abs(diff), 1e-3f);
+  EXPECT_FLOAT_EQ(full.vertical, still.vertical);  // heave untouched
+}
+
 TEST(Vehicle, ExperimentRunsTheSeededProfileOnTheChosenAxisThenStops) {
   Rig r;
   bring_up(r, Mode::manual);
@@ -618,14 +646,17 @@ TEST(Vehicle, TurbidityOversamplesCalibratesAndFlagsARail) {
     r.v.turbidity_sample(430);
     r.tick();
   }
-  std::size_t turb = 0;
-  {
+  // "turb" frames sent since g_tx was cleared.
+  auto turb_frames = [] {
+    std::size_t n = 0;
     mlink::Decoder d;
     d.push(g_tx.data(), g_tx.size(), [&](const mlink::Frame& f) {
       mlink::NamedValueFloat m;
-      if (mlink::decode(f, m) && mlink::text_equals(m.name, "turb")) ++turb;
+      if (mlink::decode(f, m) && mlink::text_equals(m.name, "turb")) ++n;
     });
-  }
+    return n;
+  };
+  std::size_t turb = turb_frames();
   EXPECT_GE(turb, 5u);
   // One reading at the upper rail spoils its window: flagged, and no "turb" until a clean one.
   for (int k = 0; k < 4; ++k) r.v.turbidity_sample(430);  // closes the window the 60 ticks left open
@@ -634,19 +665,24 @@ TEST(Vehicle, TurbidityOversamplesCalibratesAndFlagsARail) {
   EXPECT_TRUE(r.v.flags(r.now) & microrov::link::flag_turb_rail);
   g_tx.clear();
   for (int k = 0; k < 10; ++k) r.tick();
-  turb = 0;
-  {
-    mlink::Decoder d;
-    d.push(g_tx.data(), g_tx.size(), [&](const mlink::Frame& f) {
-      mlink::NamedValueFloat m;
-      if (mlink::decode(f, m) && mlink::text_equals(m.name, "turb")) ++turb;
-    });
-  }
+  turb = turb_frames();
   EXPECT_EQ(turb, 0u);
   feed(0);  // stuck at 0 V (a broken wire): also a rail
   EXPECT_TRUE(r.v.flags(r.now) & microrov::link::flag_turb_rail);
   feed(500);
   EXPECT_FALSE(r.v.flags(r.now) & microrov::link::flag_turb_rail);
+  // Below the sensor's zero (0.1 V): 0.05 V is 10 counts, no rail, but -2 NTU (at the 40 NTU/V
+  // set above) is no water.
+  feed(10);
+  EXPECT_FALSE(r.v.flags(r.now) & microrov::link::flag_turb_rail);
+  EXPECT_TRUE(r.v.flags(r.now) & microrov::link::flag_turb_range);
+  g_tx.clear();
+  for (int k = 0; k < 10; ++k) r.tick();
+  turb = turb_frames();
+  EXPECT_EQ(turb, 0u);
+  feed(19);  // 0.093 V: -0.29 NTU, within the noise of clear water: a reading
+  EXPECT_FALSE(r.v.flags(r.now) & microrov::link::flag_turb_range);
+  EXPECT_NEAR(r.v.turbidity(), (19 * 5.0 / 1023.0 - 0.1) * 40.0, 1e-4);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <set>
 #include <sstream>
 
 #include "microrov/fil/scenario.hpp"
@@ -205,10 +206,16 @@ TEST(SurveySim, TurbiditySensorAtARailIsFlaggedInTheLogAndNeverANumber) {
   t.force_turbidity_volts(0.0);  // and the lower rail (a broken wire)
   st.run_for(3.0);
   EXPECT_EQ(st.vehicle().turbidity_status, TurbidityStatus::rail);
+  t.force_turbidity_volts(0.05);  // under the sensor's 0.1 V zero, off the rail: -1.25 NTU is no water
+  st.run_for(3.0);
+  EXPECT_EQ(st.vehicle().turbidity_status, TurbidityStatus::below_zero);
+  EXPECT_FALSE(st.vehicle().turbidity_ntu);
   const nlohmann::json meta = log.close({});
-  bool logged = false;
-  for (const auto& e : meta["events"]) logged = logged || e["event"] == "turbidity sensor at a rail";
-  EXPECT_TRUE(logged);
+  std::set<std::string> logged;
+  for (const auto& e : meta["events"]) logged.insert(e["event"].get<std::string>());
+  EXPECT_TRUE(logged.count("turbidity sensor at a rail"));
+  EXPECT_TRUE(logged.count("turbidity sensor back"));
+  EXPECT_TRUE(logged.count("turbidity sensor below its zero"));
   // The log: no number while stuck (the first rows without a reading, the rest flagged).
   const Csv c = read_csv(log.csv_path());
   const std::size_t tc = c.col("t"), ntu = c.col("turbidity_ntu"), status = c.col("turbidity_status");
@@ -225,7 +232,8 @@ TEST(SurveySim, TurbiditySensorAtARailIsFlaggedInTheLogAndNeverANumber) {
   EXPECT_GT(flagged, stuck_rows - 15);  // the vehicle's 1 Hz flags name the rail within a second
   const SurveyResult r = make_survey(log.csv_path(), dir + "/out", {.figures = false});
   EXPECT_GE(r.rail, flagged);
-  EXPECT_EQ(r.readings + r.rail + r.missing, r.rows);
+  EXPECT_EQ(r.readings + r.rail + r.below_zero + r.missing, r.rows);
+  EXPECT_GT(r.below_zero, 10u);
 }
 
 TEST(SurveyFil, ProfileOnTheFirmwareInTheEmulator) {

@@ -20,6 +20,7 @@ enum VehicleFlag : uint16_t {
   flag_prom_crc_bad = 1 << 8,
   flag_link_ok = 1 << 9,           // a ground-station heartbeat within LINK_TMO_MS
   flag_turb_rail = 1 << 10,        // the turbidity sensor's output at a rail: no "turb" sent
+  flag_turb_range = 1 << 11,       // its output below its zero (more than 1 NTU): no "turb" sent
 };
 
 }  // namespace link

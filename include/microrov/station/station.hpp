@@ -32,9 +32,10 @@ struct StationOptions {
   vehicle::VehicleParams model = vehicle::default_params();  // the dead reckoning's surge model
 };
 
-// The turbidity reading at a LOCAL_POSITION_NED: a number, the sensor at a rail (flags bit 10:
-// the vehicle withholds the number), or no reading since the previous one. Logged as 0, 1, 2.
-enum class TurbidityStatus { ok = 0, rail = 1, none = 2 };
+// The turbidity reading at a LOCAL_POSITION_NED: a number, the sensor at a rail (flags bit 10),
+// no reading since the previous one, or the output below the sensor's zero (bit 11); the vehicle
+// withholds the number at a rail and below zero. Logged as 0, 1, 2, 3.
+enum class TurbidityStatus { ok = 0, rail = 1, none = 2, below_zero = 3 };
 
 struct PlanarTrack {
   double north_m = 0.0, east_m = 0.0, speed_m_s = 0.0;

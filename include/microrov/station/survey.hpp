@@ -39,7 +39,7 @@ struct ProfileBin {
 
 struct SurveyResult {
   std::vector<ProfileBin> profile;
-  std::size_t rows = 0, readings = 0, rail = 0, missing = 0;
+  std::size_t rows = 0, readings = 0, rail = 0, below_zero = 0, missing = 0;
   double track_length_m = 0.0;
   nlohmann::json summary;           // what survey.json holds
   std::vector<std::string> files;   // written, in out_dir

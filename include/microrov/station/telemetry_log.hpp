@@ -2,7 +2,8 @@
 // LOCAL_POSITION_NED with the columns `microrov simulate` writes, so a pool log feeds
 // `microrov identify` unchanged, then the survey's: the rear pair's common mode u_surge, the
 // dead-reckoned north_m and east_m, turbidity_ntu (empty unless a reading came) and
-// turbidity_status (0 reading, 1 sensor at a rail, 2 no reading); the truth columns, the
+// turbidity_status (0 reading, 1 sensor at a rail, 2 no reading, 3 below the sensor's zero);
+// the truth columns, the
 // simulator's and north_true_m, east_true_m, turbidity_true_ntu, only when the vehicle is
 // simulated), STEM.tlog
 // (every MAVLink frame either way, each after its 64-bit big-endian UNIX time in microseconds:
