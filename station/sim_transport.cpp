@@ -61,6 +61,8 @@ thread_local SimTransport::Impl* SimTransport::Impl::current = nullptr;
 SimTransport::SimTransport(const SimTransportOptions& opt) : impl_(std::make_unique<Impl>(opt)) {
   Impl::current = impl_.get();
   impl_->sim.settle(opt.start_depth_m, opt.start_yaw_rad);
+  const vehicle::State& x = impl_->sim.state();
+  impl_->turbidity.settle(impl_->water.ntu(x.north, x.east, x.z));
   impl_->fw.begin(&Impl::write, fw::reset_power);
 }
 

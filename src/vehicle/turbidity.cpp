@@ -56,6 +56,8 @@ double TurbidityField::ntu(double x_m, double y_m, double z_m) const {
   return v;
 }
 
+void TurbiditySensor::settle(double ntu) { out_v_ = lagged_v_ = p_.offset_v + ntu / p_.ntu_per_volt; }
+
 TurbiditySensor::TurbiditySensor(const TurbiditySensorParams& p, std::uint64_t seed, double initial_ntu)
     : p_(p), rng_(seed), lagged_v_(p.offset_v + initial_ntu / p.ntu_per_volt) {
   if (!(p.ntu_per_volt > 0.0)) throw std::invalid_argument("turbidity sensor: ntu_per_volt must be > 0");

@@ -89,6 +89,15 @@ TEST(TurbiditySensor, FirstOrderLagAndTheCalibrationInverse) {
   EXPECT_NEAR(s.ntu_of(counts), 50.0, 0.5 * 5.0 / 1023.0 * p.ntu_per_volt + 1e-9);  // within half a count
 }
 
+TEST(TurbiditySensor, SettledItReadsTheWaterAtOnce) {
+  TurbiditySensorParams p;
+  p.noise_v = 0.0;
+  TurbiditySensor s(p, 1, 0.0);
+  s.settle(20.0);
+  EXPECT_NEAR(s.volts(), p.offset_v + 20.0 / p.ntu_per_volt, 1e-12);
+  EXPECT_NEAR(s.ntu_of(s.sample(20.0, 0.02)), 20.0, 0.5 * 5.0 / 1023.0 * p.ntu_per_volt + 1e-9);
+}
+
 TEST(TurbiditySensor, NoiseHasItsRmsAndTheOutputClipsAtTheRails) {
   TurbiditySensorParams p;
   p.time_constant_s = 0.0;

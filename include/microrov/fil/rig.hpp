@@ -41,8 +41,13 @@ class Rig {
  public:
   explicit Rig(const RigOptions& opt);
 
-  // Puts the vehicle at rest (vehicle::Simulator::settle) without touching the MCU.
-  void settle(double depth_m, std::optional<double> yaw_rad) { sim_.settle(depth_m, yaw_rad); }
+  // Puts the vehicle at rest (vehicle::Simulator::settle) and the turbidity sensor settled in
+  // the water there, without touching the MCU.
+  void settle(double depth_m, std::optional<double> yaw_rad) {
+    sim_.settle(depth_m, yaw_rad);
+    const vehicle::State& x = sim_.state();
+    turbidity_.settle(water_.ntu(x.north, x.east, x.z));
+  }
 
   void step();                   // one physics step
   // One step of the MCU with the vehicle held still (sensors still served): for the boot and

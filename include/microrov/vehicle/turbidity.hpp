@@ -73,6 +73,8 @@ class TurbiditySensor {
   TurbiditySensor(const TurbiditySensorParams& p, std::uint64_t seed, double initial_ntu = 0.0);
   // Advances the lag by dt_s towards the true turbidity and returns the ADC counts (0..1023).
   int sample(double true_ntu, double dt_s);
+  // The lag at rest in water of this turbidity (a sensor powered before the dive).
+  void settle(double ntu);
   double volts() const { return out_v_; }  // the last output, noise and rails included
   // The inverse the firmware applies: NTU from counts.
   double ntu_of(int counts) const;
