@@ -477,12 +477,12 @@ __attribute__((noinline)) inline Thrust Vehicle::step(uint32_t now_ms) {
   // which acts only on a closed yaw loop), so that closing them later is bumpless.
   if (depth_auto) mimo().heave().set_automatic(); else mimo().heave().set_manual(heave);
   if (yaw_auto) mimo().yaw().set_automatic(); else mimo().yaw().set_manual(yaw);
-  // The yaw PI gets the heading error wrapped to [-pi, pi) as its setpoint against a zero
-  // measurement (there is no derivative term to read it), so the vehicle turns the short way.
+  // The yaw PI gets the heading error wrapped to [-pi, pi) (there is no derivative term to read
+  // the measurement), so the vehicle turns the short way.
   // Loops in manual get their true error too: their integrators track the stick against it,
   // which is what makes closing them later bumpless.
   const float yaw_error = wrap_pi(yaw_sp_ - heading_.heading());
-  out_ = mimo().update(depth_sp_, depth_, yaw_error, 0.0f, surge);
+  out_ = mimo().update_with_yaw_error(depth_sp_, depth_, yaw_error, surge);
   return out_;
 }
 

@@ -37,10 +37,31 @@ class MimoController {
   // One control period. surge is an open-loop forward command shared by the rear pair.
   ThrusterCommands<T> update(T depth_sp, T depth, T yaw_sp, T yaw, T surge = T(0)) {
     u_heave_ = heave_.update(depth_sp, depth);
-    // The feed-forward goes into the yaw PI (inside its limits and anti-windup, and tracked in
-    // manual, so engaging the yaw hold with it on is bumpless). Skipped when off: a float
-    // multiply is ~150 cycles of the firmware's control step.
-    u_yaw_ = yaw_.update(yaw_sp, yaw, is_zero(c_.heave_to_yaw_ff) ? T(0) : c_.heave_to_yaw_ff * u_heave_);
+    u_yaw_ = yaw_.update(yaw_sp, yaw, feedforward());
+    return mix(surge);
+  }
+
+  // The same with the heading error formed by the caller (wrapped to [-pi, pi): the firmware),
+  // for builds without the derivative (PiLean).
+  ThrusterCommands<T> update_with_yaw_error(T depth_sp, T depth, T yaw_error, T surge = T(0)) {
+    u_heave_ = heave_.update(depth_sp, depth);
+    u_yaw_ = yaw_.update_error(yaw_error, feedforward());
+    return mix(surge);
+  }
+
+  Pi<T, Terms>& heave() { return heave_; }
+  Pi<T, Terms>& yaw() { return yaw_; }
+  T u_heave() const { return u_heave_; }
+  T u_yaw() const { return u_yaw_; }
+  void set_heave_to_yaw_ff(T k) { c_.heave_to_yaw_ff = k; }
+
+ private:
+  // The feed-forward goes into the yaw PI (inside its limits and anti-windup, and tracked in
+  // manual, so engaging the yaw hold with it on is bumpless). Skipped when off: a float
+  // multiply is ~150 cycles of the firmware's control step.
+  T feedforward() const { return is_zero(c_.heave_to_yaw_ff) ? T(0) : c_.heave_to_yaw_ff * u_heave_; }
+
+  ThrusterCommands<T> mix(T surge) const {
     ThrusterCommands<T> out;
     out.vertical = clamp(u_heave_, c_.vertical_limit);
     // The differential part keeps priority over surge when a rear thruster saturates: the
@@ -58,13 +79,6 @@ class MimoController {
     return out;
   }
 
-  Pi<T, Terms>& heave() { return heave_; }
-  Pi<T, Terms>& yaw() { return yaw_; }
-  T u_heave() const { return u_heave_; }
-  T u_yaw() const { return u_yaw_; }
-  void set_heave_to_yaw_ff(T k) { c_.heave_to_yaw_ff = k; }
-
- private:
   // limit >= 0 (the thrusters' limits, the room left by yaw): one integer comparison on the
   // ATmega328P instead of a float one.
   static T clamp(T v, T limit) { return greater_than_nonnegative(magnitude(v), limit) ? with_sign_of(limit, v) : v; }

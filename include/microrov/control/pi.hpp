@@ -61,7 +61,6 @@ class Pi {
   // so that automatic takes over without a bump. Each comparison is made once and reused: on
   // the ATmega328P a float compare is a library call, and this is the firmware's control step.
   T update(T setpoint, T measurement, T feedforward = T(0)) {
-    const T e = setpoint - measurement;
     T d = T(0);
     if (Terms::derivative && has_d_) {
       if (has_last_) d_ = (c_.derivative_tau * d_ - c_.kd * (measurement - last_y_)) / (c_.derivative_tau + c_.ts);
@@ -69,43 +68,14 @@ class Pi {
     }
     last_y_ = measurement;
     has_last_ = true;
-    last_e_ = e;
-    if (manual_) {
-      // Track: the integrator takes whatever makes the automatic output equal the manual one.
-      out_ = clamp(manual_out_);
-      integrator_ = out_ - c_.kp * e - d - feedforward;
-      saturated_ = out_ != manual_out_;
-      return out_;
-    }
-    T unlimited = c_.kp * e + integrator_;
-    if (Terms::derivative && has_d_) unlimited += d;
-    if (!is_zero(feedforward)) unlimited += feedforward;
-    // Symmetric limits (the thrusters') take one comparison of |u| and the sign bit.
-    bool high, low;
-    if (Terms::symmetric_limits || symmetric_) {
-      const bool out = greater_than_nonnegative(magnitude(unlimited), c_.out_max);  // out_max >= 0 here
-      high = out && !__builtin_signbit(unlimited);
-      low = out && !high;
-    } else {
-      high = unlimited > c_.out_max;
-      low = !high && unlimited < c_.out_min;
-    }
-    out_ = high ? c_.out_max : (low ? c_.out_min : unlimited);
-    saturated_ = high || low;
-    switch (c_.anti_windup) {
-      case AntiWindup::none:
-        integrator_ += ts_ki_ * e;
-        break;
-      case AntiWindup::clamping: {
-        const bool pushing_out = (high && is_positive(e)) || (low && is_negative(e));
-        if (!pushing_out) integrator_ += ts_ki_ * e;
-        break;
-      }
-      case AntiWindup::back_calculation:
-        if (Terms::back_calculation) integrator_ += c_.ts * (c_.ki * e + tracking_gain() * (out_ - unlimited));
-        break;
-    }
-    return out_;
+    return from_error(setpoint - measurement, d, feedforward);
+  }
+
+  // The same with the error formed by the caller (the firmware's wrapped heading error), for
+  // builds without the derivative, which acts on the measurement.
+  T update_error(T e, T feedforward = T(0)) {
+    static_assert(!Terms::derivative, "the derivative acts on the measurement: use update()");
+    return from_error(e, T(0), feedforward);
   }
 
   // New gains without a bump: the output at the last error stays what it was.
@@ -147,6 +117,46 @@ class Pi {
   const PiConfig<T>& config() const { return c_; }
 
  private:
+  T from_error(T e, T d, T feedforward) {
+    last_e_ = e;
+    if (manual_) {
+      // Track: the integrator takes whatever makes the automatic output equal the manual one.
+      out_ = clamp(manual_out_);
+      integrator_ = out_ - c_.kp * e - d - feedforward;
+      saturated_ = out_ != manual_out_;
+      return out_;
+    }
+    T unlimited = c_.kp * e + integrator_;
+    if (Terms::derivative && has_d_) unlimited += d;
+    if (!is_zero(feedforward)) unlimited += feedforward;
+    // Symmetric limits (the thrusters') take one comparison of |u| and the sign bit.
+    bool high, low;
+    if (Terms::symmetric_limits || symmetric_) {
+      const bool out = greater_than_nonnegative(magnitude(unlimited), c_.out_max);  // out_max >= 0 here
+      high = out && !__builtin_signbit(unlimited);
+      low = out && !high;
+    } else {
+      high = unlimited > c_.out_max;
+      low = !high && unlimited < c_.out_min;
+    }
+    out_ = high ? c_.out_max : (low ? c_.out_min : unlimited);
+    saturated_ = high || low;
+    switch (c_.anti_windup) {
+      case AntiWindup::none:
+        integrator_ += ts_ki_ * e;
+        break;
+      case AntiWindup::clamping: {
+        const bool pushing_out = (high && is_positive(e)) || (low && is_negative(e));
+        if (!pushing_out) integrator_ += ts_ki_ * e;
+        break;
+      }
+      case AntiWindup::back_calculation:
+        if (Terms::back_calculation) integrator_ += c_.ts * (c_.ki * e + tracking_gain() * (out_ - unlimited));
+        break;
+    }
+    return out_;
+  }
+
   T clamp(T u) const {
     if (Terms::symmetric_limits) return magnitude(u) > c_.out_max ? with_sign_of(c_.out_max, u) : u;
     return u > c_.out_max ? c_.out_max : (u < c_.out_min ? c_.out_min : u);
