@@ -1,11 +1,11 @@
-// The station's live dashboard: polls /api/state, plots the last minute of the loops and sends
-// the operator's commands to /api/command. Plain ES2017; every field of the snapshot may be
+// The station's live dashboard: polls /api/state, plots the last minute of the loops, the
+// turbidity and the dead-reckoned track, and sends the operator's commands to /api/command. Plain ES2017; every field of the snapshot may be
 // missing or null (before the vehicle's first message, or from an older station).
 (function () {
   'use strict';
 
   var POLL_MS = 200;
-  var FLAGS = ['link_lost', 'depth_fault', 'gyro_fault', 'ascending', 'params_defaulted', 'reset_watchdog'];
+  var FLAGS = ['link_lost', 'depth_fault', 'gyro_fault', 'ascending', 'params_defaulted', 'reset_watchdog', 'turbidity_rail'];
   var GAINS = ['HV_KP', 'HV_KI', 'YAW_KP', 'YAW_KI', 'HV_FF'];
   var THRUSTERS = ['vertical', 'left', 'right'];  // servo1..3
   var MAX_EVENTS = 12;
@@ -78,6 +78,14 @@
     };
   }
 
+  // Turbidity is never negative: a range that would start below 0 starts at 0.
+  function nonNegative(range) {
+    return function (u, lo, hi) {
+      var r = range(u, lo, hi);
+      return r[0] < 0 ? [0, r[1] - r[0]] : r;
+    };
+  }
+
   function makeChart(id, series, yScale) {
     var el = $(id);
     var opts = {
@@ -123,6 +131,12 @@
       ], { range: spanAtLeast(50) }),
       keys: ['u_heave', 'u_yaw'],
     };
+    charts.turb = {
+      plot: makeChart('chart-turb', [
+        { label: 'turbidity', stroke: '#8a5a00', fill: 'rgba(138, 90, 0, 0.08)', width: 2, value: function (u, v) { return fmt(v, 2, 'NTU'); } },
+      ], { range: nonNegative(spanAtLeast(1)) }),
+      keys: ['turbidity_ntu'],
+    };
     window.addEventListener('resize', resizeCharts);
     resizeCharts();
   }
@@ -156,16 +170,162 @@
     return cols;
   }
 
+  // Returns the points drawn: depth (all of them) and turbidity (the non-null ones).
   function updateCharts(s) {
     var series = field(s, ['series']);
-    var points = 0;
+    var drawn = { depth: 0, turbidity: 0 };
     Object.keys(charts).forEach(function (k) {
       var c = charts[k];
       var cols = columns(series, c.keys);
       c.plot.setData(cols);
-      if (k === 'depth') points = cols[0].length;
+      if (k === 'depth') drawn.depth = cols[0].length;
+      if (k === 'turb') drawn.turbidity = cols[1].filter(isNum).length;
     });
-    return points;
+    return drawn;
+  }
+
+  // ---- track: North against East on a canvas, one metre the same length both ways ----
+
+  // viridis, as .ramp in the stylesheet
+  var RAMP = [[68, 1, 84], [59, 82, 139], [33, 145, 140], [94, 201, 98], [253, 231, 37]];
+  var NO_READING = '#a8b0bd';
+
+  function rampColor(f) {
+    f = Math.max(0, Math.min(1, isNum(f) ? f : 0.5)) * (RAMP.length - 1);
+    var i = Math.min(RAMP.length - 2, Math.floor(f)), w = f - i;
+    var rgb = [0, 1, 2].map(function (c) { return Math.round(RAMP[i][c] + (RAMP[i + 1][c] - RAMP[i][c]) * w); });
+    return 'rgb(' + rgb.join(',') + ')';
+  }
+
+  // 1, 2 or 5 times a power of ten, about span / n.
+  function niceStep(span, n) {
+    var raw = span / n, p = Math.pow(10, Math.floor(Math.log10(raw))), m = raw / p;
+    return (m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10) * p;
+  }
+
+  // The window's positions (null where the series has none), and the turbidity at each.
+  function trackPoints(series) {
+    var n = field(series, ['north_m']), e = field(series, ['east_m']), q = field(series, ['turbidity_ntu']);
+    var pts = [];
+    if (!Array.isArray(n) || !Array.isArray(e)) return pts;
+    for (var i = 0; i < Math.min(n.length, e.length); ++i) {
+      pts.push(isNum(n[i]) && isNum(e[i]) ? { n: n[i], e: e[i], q: Array.isArray(q) && isNum(q[i]) ? q[i] : null } : null);
+    }
+    return pts;
+  }
+
+  // Draws the track of the snapshot; returns the number of points drawn.
+  function drawTrack(s) {
+    var canvas = $('track-plot'), box = $('track-box');
+    if (!canvas || !canvas.getContext) return 0;
+    var pts = trackPoints(field(s, ['series']));
+    var valid = pts.filter(function (p) { return p !== null; });
+    var v = field(s, ['vehicle']);
+    var cur = isNum(field(v, ['north_m'])) && isNum(field(v, ['east_m']))
+      ? { n: v.north_m, e: v.east_m } : valid.length ? valid[valid.length - 1] : null;
+
+    // Turbidity colour scale over the window, at least 0.2 NTU wide.
+    var qs = valid.map(function (p) { return p.q; }).filter(isNum);
+    var qLo = qs.length ? Math.min.apply(null, qs) : NaN, qHi = qs.length ? Math.max.apply(null, qs) : NaN;
+    if (qHi - qLo < 0.2) { var qm = (qLo + qHi) / 2; qLo = qm - 0.1; qHi = qm + 0.1; }
+    var qDigits = qHi - qLo < 2 ? 2 : 1;
+    setText('track-lo', fmt(qLo, qDigits));
+    setText('track-hi', fmt(qHi, qDigits));
+    function color(p) { return p && isNum(p.q) ? rampColor((p.q - qLo) / (qHi - qLo)) : NO_READING; }
+
+    var w = box.clientWidth, h = box.clientHeight, dpr = window.devicePixelRatio || 1;
+    if (w < 40 || h < 40) return valid.length;
+    if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(h * dpr)) {
+      canvas.width = Math.round(w * dpr);
+      canvas.height = Math.round(h * dpr);
+    }
+    var ctx = canvas.getContext('2d');
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.clearRect(0, 0, w, h);
+
+    // Extent of the points, at least 2 m each way, centred; the same scale on both axes.
+    var e0 = Infinity, e1 = -Infinity, n0 = Infinity, n1 = -Infinity;
+    valid.concat(cur ? [cur] : []).forEach(function (p) {
+      e0 = Math.min(e0, p.e); e1 = Math.max(e1, p.e); n0 = Math.min(n0, p.n); n1 = Math.max(n1, p.n);
+    });
+    if (!isNum(e0)) { e0 = n0 = -1; e1 = n1 = 1; }
+    var ml = 36, mr = 8, mt = 8, mb = 20;
+    var pw = w - ml - mr, ph = h - mt - mb;
+    var ce = (e0 + e1) / 2, cn = (n0 + n1) / 2;
+    var pad = 14;  // px kept clear around the points, for the vehicle's marker
+    var k = Math.min((pw - 2 * pad) / Math.max(e1 - e0, 2), (ph - 2 * pad) / Math.max(n1 - n0, 2));  // px per m
+    function X(e) { return ml + pw / 2 + (e - ce) * k; }
+    function Y(n) { return mt + ph / 2 - (n - cn) * k; }
+
+    // Grid and ticks (the axes are named in the panel's title).
+    var step = niceStep(Math.max(Math.min(pw, ph) / 4, 36) / k, 1);  // about 4 lines, labels apart
+    var digits = Math.max(0, -Math.floor(Math.log10(step) + 1e-9));
+    function tick(m) { return (Math.abs(m) < step * 1e-6 ? 0 : m).toFixed(digits); }
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.lineWidth = 1;
+    ctx.fillStyle = '#555';
+    var m;
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'top';
+    for (m = Math.ceil((ce - pw / 2 / k) / step) * step; X(m) <= ml + pw + 0.5; m += step) {
+      ctx.strokeStyle = Math.abs(m) < step * 1e-6 ? '#c5ccd8' : '#eee';
+      ctx.beginPath(); ctx.moveTo(Math.round(X(m)) + 0.5, mt); ctx.lineTo(Math.round(X(m)) + 0.5, mt + ph); ctx.stroke();
+      ctx.fillText(tick(m), X(m), mt + ph + 4);
+    }
+    ctx.textAlign = 'right';
+    ctx.textBaseline = 'middle';
+    for (m = Math.ceil((cn - ph / 2 / k) / step) * step; Y(m) >= mt - 0.5; m += step) {
+      ctx.strokeStyle = Math.abs(m) < step * 1e-6 ? '#c5ccd8' : '#eee';
+      ctx.beginPath(); ctx.moveTo(ml, Math.round(Y(m)) + 0.5); ctx.lineTo(ml + pw, Math.round(Y(m)) + 0.5); ctx.stroke();
+      ctx.fillText(tick(m), ml - 4, Y(m));
+    }
+    ctx.strokeStyle = '#dde2ea';
+    ctx.strokeRect(ml + 0.5, mt + 0.5, pw - 1, ph - 1);
+
+    ctx.save();
+    ctx.beginPath();
+    ctx.rect(ml, mt, pw, ph);
+    ctx.clip();
+    // The path, each leg in the colour of the turbidity where it ends; a gap where a point is missing.
+    ctx.lineWidth = 2;
+    ctx.lineCap = 'round';
+    for (var i = 1; i < pts.length; ++i) {
+      if (!pts[i] || !pts[i - 1]) continue;
+      ctx.strokeStyle = color(pts[i]);
+      ctx.beginPath(); ctx.moveTo(X(pts[i - 1].e), Y(pts[i - 1].n)); ctx.lineTo(X(pts[i].e), Y(pts[i].n)); ctx.stroke();
+    }
+    valid.forEach(function (p) {
+      ctx.fillStyle = color(p);
+      ctx.beginPath(); ctx.arc(X(p.e), Y(p.n), 2, 0, 2 * Math.PI); ctx.fill();
+    });
+    // Where the window starts: an open circle.
+    if (valid.length) {
+      ctx.strokeStyle = '#1d2430';
+      ctx.lineWidth = 1.5;
+      ctx.beginPath(); ctx.arc(X(valid[0].e), Y(valid[0].n), 4, 0, 2 * Math.PI); ctx.stroke();
+    }
+    // The vehicle: a triangle along its heading (yaw from North towards East), or a dot.
+    if (cur) {
+      var x = X(cur.e), y = Y(cur.n), yaw = field(v, ['yaw_rad']);
+      ctx.fillStyle = color(valid.length ? valid[valid.length - 1] : null);
+      ctx.strokeStyle = '#1d2430';
+      ctx.lineWidth = 1.5;
+      ctx.beginPath();
+      if (isNum(yaw)) {
+        [0, 2.5, -2.5].forEach(function (a, j) {
+          var r = j === 0 ? 11 : 7;
+          var px = x + r * Math.sin(yaw + a), py = y - r * Math.cos(yaw + a);
+          if (j === 0) ctx.moveTo(px, py); else ctx.lineTo(px, py);
+        });
+        ctx.closePath();
+      } else {
+        ctx.arc(x, y, 5, 0, 2 * Math.PI);
+      }
+      ctx.fill();
+      ctx.stroke();
+    }
+    ctx.restore();
+    return valid.length;
   }
 
   // ---- panels ----
@@ -200,6 +360,9 @@
     setText('v-yaw', fmt(field(v, ['yaw_rad']), 3, 'rad'));
     setText('v-yaw-sp', fmt(field(v, ['yaw_sp_rad']), 3, 'rad'));
     setText('v-yaw-rate', fmt(field(v, ['yaw_rate_rad_s']), 3, 'rad/s'));
+    setText('v-speed', fmt(field(v, ['speed_m_s']), 2, 'm/s'));
+    setText('v-north', fmt(field(v, ['north_m']), 2, 'm'));
+    setText('v-east', fmt(field(v, ['east_m']), 2, 'm'));
     setText('v-u-heave', fmt(field(v, ['u_heave']), 0));
     setText('v-u-yaw', fmt(field(v, ['u_yaw']), 0));
     prefill($('in-depth'), field(v, ['depth_sp_m']));
@@ -240,6 +403,29 @@
         bar2.style.width = '0';
       }
     });
+  }
+
+  // The latest reading, never a stale number while the sensor is at a rail.
+  function renderTurbidity(s) {
+    var v = field(s, ['vehicle']);
+    var status = field(v, ['turbidity_status']), ntu = field(v, ['turbidity_ntu']);
+    var rail = status === 'rail' || field(s, ['flags', 'turbidity_rail']) === true;
+    var text, cls, title;
+    if (rail) {
+      text = '⚠ sensor at a rail — no reading'; cls = 'rail';
+      title = 'the sensor output is stuck at a supply rail: the vehicle withholds the reading';
+    } else if (status === 'ok' && isNum(ntu)) {
+      text = fmt(ntu, 2, 'NTU'); cls = 'ok'; title = 'latest reading';
+    } else if (status === 'ok' || status === 'none') {
+      text = 'no reading'; cls = 'none'; title = 'no reading since the previous position report';
+    } else {
+      text = '—'; cls = 'unknown'; title = 'no turbidity status from the station';
+    }
+    setText('v-turb', text);
+    var el = $('v-turb');
+    el.className = 'readout ' + cls;
+    el.title = title;
+    $('turb-box').classList.toggle('alert', rail);
   }
 
   function renderLink(s) {
@@ -462,6 +648,7 @@
   function render(s) {
     renderStatus(s);
     renderVehicle(s);
+    renderTurbidity(s);
     renderLink(s);
     renderFlags(s);
     renderMission(s);
@@ -482,7 +669,10 @@
         last = s;
         ++snapshots;
         render(s);
-        document.body.dataset.chartPoints = String(updateCharts(s));
+        var drawn = updateCharts(s);
+        document.body.dataset.chartPoints = String(drawn.depth);
+        document.body.dataset.turbidityPoints = String(drawn.turbidity);
+        document.body.dataset.trackPoints = String(drawTrack(s));
         setText('poll', 'live');
         $('poll').className = 'topbar-item poll good';
         runSelftest(s);
@@ -492,7 +682,9 @@
       $('poll').className = 'topbar-item poll bad';
     }
     document.body.dataset.snapshots = String(snapshots);
-    if (!document.body.dataset.chartPoints) document.body.dataset.chartPoints = '0';
+    ['chartPoints', 'turbidityPoints', 'trackPoints'].forEach(function (k) {
+      if (!document.body.dataset[k]) document.body.dataset[k] = '0';
+    });
     setTimeout(poll, Math.max(0, POLL_MS - (Date.now() - started)));
   }
 
@@ -504,6 +696,7 @@
       charts = {};
       setText('poll', 'charts failed: ' + err.message);
     }
+    window.addEventListener('resize', function () { if (last) drawTrack(last); });
     bindControls();
     poll();
   }

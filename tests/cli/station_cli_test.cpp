@@ -214,8 +214,9 @@ std::string http_status(int port, const std::string& path) {
   return r.substr(0, r.find("\r\n"));
 }
 
-// The dashboard in Debian's headless Chromium against a live station: the chart fills, a
-// setpoint typed into the page reaches the vehicle, and without the token nothing is served.
+// The dashboard in Debian's headless Chromium against a live station: the charts and the track
+// fill, a setpoint typed into the page reaches the vehicle, and without the token nothing is
+// served.
 TEST(StationCli, DashboardInHeadlessChromium) {
   const std::string dir = temp_dir("dash");
   const int port = free_port();
@@ -254,6 +255,10 @@ TEST(StationCli, DashboardInHeadlessChromium) {
   };
   EXPECT_GT(attr("data-snapshots"), 5);
   EXPECT_GT(attr("data-chart-points"), 10);
+  // The sim's turbidity sensor reports at 10 Hz from the start, and the dead-reckoned track
+  // starts with the first SERVO_OUTPUT_RAW (at 0,0 while disarmed, but drawn).
+  EXPECT_GT(attr("data-turbidity-points"), 10);
+  EXPECT_GT(attr("data-track-points"), 10);
   // A SIGTERM ends the station cleanly: exit 0 and the sidecar written.
   ASSERT_TRUE(WIFEXITED(wstatus));
   EXPECT_EQ(WEXITSTATUS(wstatus), 0);

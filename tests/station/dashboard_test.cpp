@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <regex>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -320,6 +322,50 @@ TEST_F(DashboardTest, TokenInTheUrlIsPercentEncoded) {
   auto r = client_->Get("/api/state?token=a%2Fb%2Bc%3D");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 200);
+}
+
+// The real page, served from the source tree: every element its script looks up is on the page
+// (the turbidity chart and readout, the track among them), the script publishes the counts the
+// headless test reads, and nothing inline or external that the CSP would block.
+TEST(Dashboard, TheRealPageHasTheElementsItsScriptUses) {
+  FakeStation st;
+  DashboardOptions o;
+  o.port = 0;
+  o.assets_dir = MICROROV_SOURCE_DIR "/station/web";
+  Dashboard d(o, st.snapshot(), st.command());
+  httplib::Client c("127.0.0.1", d.port());
+  auto page = c.Get("/");
+  auto script = c.Get("/assets/dashboard.js");
+  ASSERT_TRUE(page && script);
+  ASSERT_EQ(page->status, 200);
+  ASSERT_EQ(script->status, 200);
+  const std::string& html = page->body;
+  const std::string& js = script->body;
+
+  std::set<std::string> used;
+  const std::regex lookup(R"((?:\$|setText|setPill|makeChart)\('([A-Za-z][A-Za-z0-9_-]*)'[,)])");
+  for (auto it = std::sregex_iterator(js.begin(), js.end(), lookup); it != std::sregex_iterator(); ++it) used.insert((*it)[1]);
+  for (const char* id : {"chart-depth", "chart-turb", "turb-box", "v-turb", "track-box", "track-plot", "track-lo", "track-hi",
+                         "v-speed", "v-north", "v-east", "flags"})
+    EXPECT_TRUE(used.count(id)) << "the script does not use #" << id;
+  for (const std::string& id : used) EXPECT_NE(html.find("id=\"" + id + "\""), std::string::npos) << "#" << id << " is not on the page";
+
+  for (const char* s : {"turbidity_ntu", "turbidity_status", "'rail'", "speed_m_s", "north_m", "east_m", "'turbidity_rail'",
+                        "dataset.chartPoints", "dataset.turbidityPoints", "dataset.trackPoints", "body.dataset.selftest"})
+    EXPECT_NE(js.find(s), std::string::npos) << s;
+  EXPECT_NE(js.find("sensor at a rail — no reading"), std::string::npos);
+
+  // Scripts only by src, no style attributes, blocks or handlers, nothing from another site.
+  const std::regex script_tag(R"(<script\b[^>]*>)");
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), script_tag); it != std::sregex_iterator(); ++it)
+    EXPECT_NE(it->str().find("src=\"/assets/"), std::string::npos) << it->str();
+  EXPECT_EQ(html.find(" style="), std::string::npos);
+  EXPECT_EQ(html.find("<style"), std::string::npos);
+  EXPECT_FALSE(std::regex_search(html, std::regex(R"(\son[a-z]+\s*=)"))) << "an inline event handler";
+  for (const std::string* text : {&html, &js}) {
+    EXPECT_EQ(text->find("http://"), std::string::npos);
+    EXPECT_EQ(text->find("https://"), std::string::npos);
+  }
 }
 
 TEST(Dashboard, RefusesAnOpenHostWithoutAToken) {
