@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "microrov/control/specs.hpp"
@@ -47,6 +48,40 @@ TEST(MimoController, FeedForwardCancelsTheKnownCoupling) {
   EXPECT_DOUBLE_EQ(u.left, -40.0);
   EXPECT_DOUBLE_EQ(u.right, 40.0);
   EXPECT_DOUBLE_EQ(m.update(10.0, 0.0, 0.0, 0.0).vertical, 500.0);  // clipped to the thruster
+}
+
+// The firmware forms the wrapped heading error itself: the same commands as setpoint and
+// measurement would give, sample for sample, saturation, feed-forward and surge included.
+TEST(MimoController, UpdateWithTheYawErrorMatchesSetpointAndMeasurement) {
+  MimoConfig<float> c;
+  c.heave.kp = 750.85f;
+  c.heave.ki = 188.51f;
+  c.heave.ts = 0.02f;
+  c.heave.out_min = -500.0f;
+  c.heave.out_max = 500.0f;
+  c.yaw.kp = 147.8f;
+  c.yaw.ki = 46.61f;
+  c.yaw.ts = 0.02f;
+  c.yaw.out_min = -300.0f;
+  c.yaw.out_max = 300.0f;
+  c.heave.anti_windup = c.yaw.anti_windup = AntiWindup::clamping;
+  c.heave_to_yaw_ff = -0.1016f;
+  MimoController<float, PiLean> a(c), b(c);
+  bool pi_saturated = false, rear_saturated = false;  // the sequence reaches both limits
+  for (int k = 0; k < 500; ++k) {
+    const float depth = 1.0f + 0.5f * std::sin(0.05f * static_cast<float>(k));
+    const float yaw = 0.8f * std::cos(0.03f * static_cast<float>(k)), yaw_sp = k < 250 ? 0.5f : -1.5f;
+    const float surge = k % 100 < 50 ? 0.0f : 250.0f;
+    const ThrusterCommands<float> ua = a.update(1.2f, depth, yaw_sp, yaw, surge);
+    const ThrusterCommands<float> ub = b.update_with_yaw_error(1.2f, depth, yaw_sp - yaw, surge);
+    ASSERT_EQ(ua.vertical, ub.vertical) << k;
+    ASSERT_EQ(ua.left, ub.left) << k;
+    ASSERT_EQ(ua.right, ub.right) << k;
+    pi_saturated = pi_saturated || a.yaw().saturated() || a.heave().saturated();
+    rear_saturated = rear_saturated || std::max(std::abs(ua.left), std::abs(ua.right)) == 300.0f;
+  }
+  EXPECT_TRUE(pi_saturated);
+  EXPECT_TRUE(rear_saturated);
 }
 
 TEST(MimoController, ThrusterLimitsClipBothSignsAndPassNaNOn) {
