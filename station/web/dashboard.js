@@ -123,6 +123,7 @@
         { label: 'setpoint', stroke: '#e07b00', width: 1.5, dash: [6, 4], value: function (u, v) { return fmt(v, 3, 'rad'); } },
       ], { range: spanAtLeast(0.2) }),
       keys: ['yaw_rad', 'yaw_sp_rad'],
+      wraps: true,  // headings live in [-pi, pi)
     };
     charts.u = {
       plot: makeChart('chart-u', [
@@ -170,6 +171,19 @@
     return cols;
   }
 
+  // A heading that crosses +-pi would draw a line across the whole chart: a gap there instead.
+  function breakWraps(cols) {
+    for (var j = 1; j < cols.length; ++j) {
+      var prev = null;
+      for (var i = 0; i < cols[j].length; ++i) {
+        var v = cols[j][i];
+        if (v === null) continue;
+        if (prev !== null && Math.abs(v - prev) > Math.PI) cols[j][i] = null;
+        prev = v;
+      }
+    }
+  }
+
   // Returns the points drawn: depth (all of them) and turbidity (the non-null ones).
   function updateCharts(s) {
     var series = field(s, ['series']);
@@ -177,6 +191,7 @@
     Object.keys(charts).forEach(function (k) {
       var c = charts[k];
       var cols = columns(series, c.keys);
+      if (c.wraps) breakWraps(cols);
       c.plot.setData(cols);
       if (k === 'depth') drawn.depth = cols[0].length;
       if (k === 'turb') drawn.turbidity = cols[1].filter(isNum).length;
