@@ -123,7 +123,7 @@
         { label: 'setpoint', stroke: '#e07b00', width: 1.5, dash: [6, 4], value: function (u, v) { return fmt(v, 3, 'rad'); } },
       ], { range: spanAtLeast(0.2) }),
       keys: ['yaw_rad', 'yaw_sp_rad'],
-      wraps: true,  // headings live in [-pi, pi)
+      wraps: true,  // unwrapHeading
     };
     charts.u = {
       plot: makeChart('chart-u', [
@@ -171,16 +171,22 @@
     return cols;
   }
 
-  // A heading that crosses +-pi would draw a line across the whole chart: a gap there instead.
-  function breakWraps(cols) {
-    for (var j = 1; j < cols.length; ++j) {
-      var prev = null;
-      for (var i = 0; i < cols[j].length; ++i) {
-        var v = cols[j][i];
-        if (v === null) continue;
-        if (prev !== null && Math.abs(v - prev) > Math.PI) cols[j][i] = null;
-        prev = v;
+  // Headings live in [-pi, pi): one held near +-pi would jump across the whole chart with every
+  // wiggle. The heading is drawn on the branch nearest its setpoint (sp + wrap(heading - sp)),
+  // and where there is no setpoint the line breaks at a wrap.
+  function unwrapHeading(cols) {
+    var h = cols[1], sp = cols[2], prev = null;
+    for (var i = 0; i < h.length; ++i) {
+      if (h[i] === null) continue;
+      if (sp[i] !== null) {
+        var d = h[i] - sp[i];
+        h[i] = sp[i] + (d - 2 * Math.PI * Math.round(d / (2 * Math.PI)));
+      } else if (prev !== null && Math.abs(h[i] - prev) > Math.PI) {
+        prev = h[i];
+        h[i] = null;
+        continue;
       }
+      prev = h[i];
     }
   }
 
@@ -191,7 +197,7 @@
     Object.keys(charts).forEach(function (k) {
       var c = charts[k];
       var cols = columns(series, c.keys);
-      if (c.wraps) breakWraps(cols);
+      if (c.wraps) unwrapHeading(cols);
       c.plot.setData(cols);
       if (k === 'depth') drawn.depth = cols[0].length;
       if (k === 'turb') drawn.turbidity = cols[1].filter(isNum).length;
