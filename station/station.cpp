@@ -66,9 +66,9 @@ void Station::step() {
   const bool up = now() - last_vehicle_heartbeat_ <= opt_.link_timeout_s;
   if (connected_ && !up) {
     ++link_losses_;
-    events_.push_back("link lost");
+    event("link lost");
   } else if (!connected_ && up) {
-    events_.push_back(link_losses_ > 0 ? "link back" : "link up");
+    event(link_losses_ > 0 ? "link back" : "link up");
   }
   connected_ = up;
   if (on_step_) on_step_();
@@ -127,8 +127,7 @@ void Station::on_frame(const link::Frame& f) {
   } else if (link::decode(f, st)) {
     const std::string text = text_of(st.text);
     v_.statustext.push_back(text);
-    events_.push_back("vehicle: " + text);
-    if (log_) log_->event(now(), "vehicle: " + text);
+    event("vehicle: " + text);
   }
 }
 
@@ -145,10 +144,6 @@ void Station::on_position() {
     v_.turbidity_status = rail ? TurbidityStatus::rail : (below_zero ? TurbidityStatus::below_zero : TurbidityStatus::none);
   }
   turbidity_since_position_ = false;
-  auto event = [&](const char* what) {
-    events_.push_back(what);
-    if (log_) log_->event(now(), what);
-  };
   const TurbidityStatus now_is = v_.turbidity_status;
   if (now_is != before && now_is == TurbidityStatus::rail) event("turbidity sensor at a rail");
   if (now_is != before && now_is == TurbidityStatus::below_zero) event("turbidity sensor below its zero");
@@ -160,6 +155,11 @@ void Station::on_position() {
                v_.attitude->yaw, v_.position->z);
     v_.track = PlanarTrack{dr_.north_m(), dr_.east_m(), dr_.speed_m_s()};
   }
+}
+
+void Station::event(const std::string& what) {
+  events_.push_back(what);
+  if (log_) log_->event(now(), what);
 }
 
 void Station::annotate(const std::string& what) {

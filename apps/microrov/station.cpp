@@ -154,10 +154,7 @@ void run(const StationArgs& a) {
       if (!in.empty()) st.send_raw(in.data(), in.size());
     }
     const std::vector<std::string> events = st.take_events();
-    for (const std::string& e : events) {
-      say(e);
-      log.event(st.now(), e);
-    }
+    for (const std::string& e : events) say(e);  // the station logs them itself
     if (!dash) return;
     for (const nlohmann::json& c : live.take_commands()) {
       if (c.at("action") == "mission") {

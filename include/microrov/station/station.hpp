@@ -120,7 +120,8 @@ class Station {
   LinkReport link() const;
   Transport& transport() { return t_; }
   const Transport& transport() const { return t_; }
-  // Events since the last call: "link lost", "link back", "vehicle: <STATUSTEXT>".
+  // Events since the last call (each also in the log): "link up", "link lost", "link back",
+  // "vehicle: <STATUSTEXT>", "turbidity sensor at a rail" / "below its zero" / "back".
   std::vector<std::string> take_events();
   // Extra sink for every frame the vehicle sends, e.g. the UDP relay.
   void set_forward(std::function<void(const std::uint8_t*, std::size_t)> f) { forward_ = std::move(f); }
@@ -135,6 +136,7 @@ class Station {
   void send(const Msg& m);
   void on_frame(const link::Frame& f);
   void on_position();  // turbidity status and dead reckoning at each LOCAL_POSITION_NED
+  void event(const std::string& what);  // for take_events() and the log
   void pace();
   void note_request(const std::string& key);
   void note_reply(const std::string& key);
