@@ -90,6 +90,33 @@ TEST(StationCli, AFailedMissionExitsOneAndItsLogSaysWhy) {
   EXPECT_NE(j.at("failure").get<std::string>().find("wait_until"), std::string::npos);
 }
 
+// A survey flown headless with its product written at the end, then the product again from the
+// log by `microrov survey`; a log it cannot read exits 2 naming the line.
+TEST(StationCli, SurveyMissionWritesTheProductAndSurveyRereadsTheLog) {
+  const std::string dir = temp_dir("survey");
+  const auto r = run_cli("station --sim --mission " MICROROV_SOURCE_DIR "/data/missions/survey-profile.toml --log " + dir +
+                         "/log --survey " + dir + "/product --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("survey"));
+  EXPECT_EQ(j["survey"]["profile"].size(), 14u);
+  EXPECT_LT(j["survey"]["truth"]["profile_error_max_ntu"].get<double>(), 0.1);
+  EXPECT_EQ(j["survey"]["run"]["seed"], 1);
+  for (const char* f : {"survey.csv", "profile.csv", "survey.json", "survey_profile.svg", "survey_track.png"})
+    EXPECT_TRUE(fs::exists(dir + "/product/" + f)) << f;
+  const auto csv = files_with(dir + "/log", ".csv");
+  ASSERT_EQ(csv.size(), 1u);
+  const auto again = run_cli("survey " + csv[0] + " --out " + dir + "/again --bin 0.2 --no-figures");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("profile error against the simulated water"), std::string::npos) << again.out;
+  EXPECT_EQ(slurp(dir + "/again/survey.csv"), slurp(dir + "/product/survey.csv"));  // the bins differ, the rows do not
+  std::ofstream(dir + "/cut.csv") << slurp(csv[0]).substr(0, 2000) << "\n0.5,1\n";
+  const auto bad = run_cli("survey " + dir + "/cut.csv --out " + dir + "/bad --no-figures");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("cut.csv:"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("fields, the header has"), std::string::npos) << bad.err;
+}
+
 TEST(StationCli, LogsAreNeverOverwritten) {
   const std::string dir = temp_dir("names");
   for (int i = 0; i < 3; ++i) {
