@@ -4,10 +4,10 @@
 #include <httplib.h>
 #include <stdlib.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
-#include <regex>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -342,9 +342,18 @@ TEST(Dashboard, TheRealPageHasTheElementsItsScriptUses) {
   const std::string& html = page->body;
   const std::string& js = script->body;
 
+  // The ids the script looks up: $('id'), setText('id', ...), setPill('id', ...), makeChart('id', ...).
   std::set<std::string> used;
-  const std::regex lookup(R"((?:\$|setText|setPill|makeChart)\('([A-Za-z][A-Za-z0-9_-]*)'[,)])");
-  for (auto it = std::sregex_iterator(js.begin(), js.end(), lookup); it != std::sregex_iterator(); ++it) used.insert((*it)[1]);
+  for (const std::string call : {"$('", "setText('", "setPill('", "makeChart('"}) {
+    for (std::size_t at = js.find(call); at != std::string::npos; at = js.find(call, at + 1)) {
+      const std::size_t begin = at + call.size(), end = js.find('\'', begin);
+      if (end == std::string::npos || end + 1 >= js.size() || (js[end + 1] != ',' && js[end + 1] != ')')) continue;
+      const std::string id = js.substr(begin, end - begin);
+      if (!id.empty() && std::isalpha(static_cast<unsigned char>(id[0])) &&
+          id.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-") == std::string::npos)
+        used.insert(id);
+    }
+  }
   for (const char* id : {"chart-depth", "chart-turb", "turb-box", "v-turb", "track-box", "track-plot", "track-lo", "track-hi",
                          "v-speed", "v-north", "v-east", "flags"})
     EXPECT_TRUE(used.count(id)) << "the script does not use #" << id;
@@ -356,12 +365,21 @@ TEST(Dashboard, TheRealPageHasTheElementsItsScriptUses) {
   EXPECT_NE(js.find("sensor at a rail — no reading"), std::string::npos);
 
   // Scripts only by src, no style attributes, blocks or handlers, nothing from another site.
-  const std::regex script_tag(R"(<script\b[^>]*>)");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), script_tag); it != std::sregex_iterator(); ++it)
-    EXPECT_NE(it->str().find("src=\"/assets/"), std::string::npos) << it->str();
+  for (std::size_t at = html.find("<script"); at != std::string::npos; at = html.find("<script", at + 1)) {
+    const std::string tag = html.substr(at, html.find('>', at) - at);
+    EXPECT_NE(tag.find("src=\"/assets/"), std::string::npos) << tag;
+  }
   EXPECT_EQ(html.find(" style="), std::string::npos);
   EXPECT_EQ(html.find("<style"), std::string::npos);
-  EXPECT_FALSE(std::regex_search(html, std::regex(R"(\son[a-z]+\s*=)"))) << "an inline event handler";
+  // No inline event handler: whitespace, "on", letters, optional spaces, '='.
+  for (std::size_t at = html.find("on"); at != std::string::npos; at = html.find("on", at + 1)) {
+    if (at == 0 || !std::isspace(static_cast<unsigned char>(html[at - 1]))) continue;
+    std::size_t k = at + 2;
+    while (k < html.size() && std::islower(static_cast<unsigned char>(html[k]))) ++k;
+    if (k == at + 2) continue;
+    while (k < html.size() && std::isspace(static_cast<unsigned char>(html[k]))) ++k;
+    EXPECT_FALSE(k < html.size() && html[k] == '=') << "an inline event handler: " << html.substr(at, k - at + 1);
+  }
   for (const std::string* text : {&html, &js}) {
     EXPECT_EQ(text->find("http://"), std::string::npos);
     EXPECT_EQ(text->find("https://"), std::string::npos);
