@@ -5,4 +5,6 @@ target_compile_definitions(cli_tests PRIVATE MICROROV_BIN="$<TARGET_FILE:microro
 add_dependencies(cli_tests microrov)
 microrov_warnings(cli_tests)
 target_precompile_headers(cli_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
-gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
+# The CLI tests time real processes (a killed station, headless Chromium against a live one): they
+# run alone, not beside the other suites (the test presets run two tests at a time).
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)

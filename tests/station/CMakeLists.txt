@@ -6,9 +6,11 @@ microrov_warnings(station_tests)
 if(TARGET firmware)
   add_dependencies(station_tests firmware)
 endif()
-# simavr keeps its symbol table and IRQ names until exit (as in tests/fil).
+# simavr keeps its symbol table and IRQ names until exit (as in tests/fil). Real-time links (a
+# pseudo-terminal, UDP, the dashboard's HTTP) run alone, not beside another suite.
 gtest_discover_tests(station_tests TEST_PREFIX station. DISCOVERY_TIMEOUT 60
-                     PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/fil/lsan.supp:print_suppressions=0")
+                     PROPERTIES RUN_SERIAL TRUE
+                                ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/fil/lsan.supp:print_suppressions=0")
 
 # Interoperability with node-mavlink from npm (tests/station/interop): `npm ci` into the build
 # tree as a CTest fixture (it needs the npm registry, so the build itself stays offline), then
