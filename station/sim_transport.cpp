@@ -48,7 +48,7 @@ struct SimTransport::Impl {
     fw.depth_sample(true, r, 1, 1);
     const vehicle::State& x = sim.state();
     int adc = turbidity.sample(water.ntu(x.north, x.east, x.z), fw.loop_period_ms() * 1e-3);
-    if (forced_v) adc = static_cast<int>(std::lround(std::clamp(*forced_v / opt.turbidity_sensor.adc_reference_v, 0.0, 1.0) * 1023.0));
+    if (forced_v) adc = turbidity.counts_of(*forced_v);
     fw.turbidity_sample(static_cast<std::uint16_t>(adc));
     const fw::Thrust u = fw.step(now_ms);
     sim.set_commands({u.vertical, u.left, u.right});

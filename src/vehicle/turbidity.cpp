@@ -72,7 +72,11 @@ int TurbiditySensor::sample(double true_ntu, double dt_s) {
   const double a = p_.time_constant_s > 0.0 ? std::exp(-dt_s / p_.time_constant_s) : 0.0;
   lagged_v_ = a * lagged_v_ + (1.0 - a) * target;
   out_v_ = std::clamp(lagged_v_ + p_.noise_v * noise_(rng_), p_.rail_low_v, p_.rail_high_v);
-  const double counts = std::round(out_v_ / p_.adc_reference_v * 1023.0);
+  return counts_of(out_v_);
+}
+
+int TurbiditySensor::counts_of(double volts) const {
+  const double counts = std::round(volts / p_.adc_reference_v * 1023.0);
   return static_cast<int>(std::clamp(counts, 0.0, 1023.0));
 }
 

@@ -76,6 +76,8 @@ class TurbiditySensor {
   // The lag at rest in water of this turbidity (a sensor powered before the dive).
   void settle(double ntu);
   double volts() const { return out_v_; }  // the last output, noise and rails included
+  // The ADC's reading of a voltage (rounded, within 0..1023).
+  int counts_of(double volts) const;
   // The inverse the firmware applies: NTU from counts.
   double ntu_of(int counts) const;
 
