@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "finite_or_null.hpp"
 #include "microrov/link/vehicle_flags.hpp"
 #include "microrov/station/station.hpp"
 
@@ -25,8 +26,6 @@ std::string mode_name(link::Mode m) {
     if (mode == m) return name;
   return "unknown";
 }
-
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 bool is_number(const nlohmann::json& j, const char* k) { return j.contains(k) && j[k].is_number() && std::isfinite(j[k].get<double>()); }
 }  // namespace

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "finite_or_null.hpp"
 #include "microrov/report/figure.hpp"
 #include "microrov/vehicle/record.hpp"
 
@@ -92,8 +93,6 @@ report::Series series(std::string label, std::string style, std::vector<double> 
   s.y = std::move(y);
   return s;
 }
-
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 }  // namespace
 
@@ -224,6 +223,7 @@ SurveyResult make_survey(const std::string& log_csv, const std::string& out_dir,
   }
   j["files"] = {"survey.csv", "profile.csv", "survey.json"};
 
+  std::vector<report::FigureFiles> figures;
   if (opt.figures) {
     // Turbidity against depth, depth downwards.
     report::Panel pp;
@@ -256,7 +256,10 @@ SurveyResult make_survey(const std::string& log_csv, const std::string& out_dir,
     }
     for (report::Series* s : {&mean, &lo, &hi, &tru})
       if (!s->x.empty()) pp.series.push_back(*s);
-    if (std::isfinite(zmin)) pp.y_range = std::pair{zmax + 0.1, std::max(0.0, zmin - 0.1)};
+    // Depth downwards, over the readings' depths.
+    std::optional<std::pair<double, double>> depth_axis;
+    if (std::isfinite(zmin)) depth_axis = std::pair{zmax + 0.1, std::max(0.0, zmin - 0.1)};
+    pp.y_range = depth_axis;
     if (pp.series.empty()) pp.series.push_back(series("no readings", "points", {0.0}, {0.0}));
     report::Figure fp;
     fp.name = "survey_profile";
@@ -300,7 +303,7 @@ SurveyResult make_survey(const std::string& log_csv, const std::string& out_dir,
     for (report::Series* s : {&path, &real, &track})
       if (!s->x.empty()) plan.series.push_back(*s);
     if (!cut.x.empty()) curtain.series.push_back(cut);
-    if (std::isfinite(zmin)) curtain.y_range = std::pair{zmax + 0.1, std::max(0.0, zmin - 0.1)};
+    curtain.y_range = depth_axis;
     if (plan.series.empty()) plan.series.push_back(series("no track", "points", {0.0}, {0.0}));
     if (curtain.series.empty()) curtain.series.push_back(series("no readings", "points", {0.0}, {0.0}));
     report::Figure ft;
@@ -310,16 +313,17 @@ SurveyResult make_survey(const std::string& log_csv, const std::string& out_dir,
     ft.panel_height_px = 450;
     ft.width_px = 800;
 
-    std::vector<report::FigureFiles> files{report::write_figure(fp, out_dir), report::write_figure(ft, out_dir)};
-    // survey.json first: the numbers are kept even when the figures cannot be drawn.
-    j["figures"] = {"survey_profile.svg", "survey_profile.png", "survey_track.svg", "survey_track.png"};
-    vehicle::write_file_atomically(out_dir + "/survey.json", j.dump(2) + "\n");
-    report::render(files, out_dir);
-    for (const char* f : {"survey_profile.svg", "survey_profile.png", "survey_track.svg", "survey_track.png"}) r.files.push_back(f);
-  } else {
-    vehicle::write_file_atomically(out_dir + "/survey.json", j.dump(2) + "\n");
+    figures = {report::write_figure(fp, out_dir), report::write_figure(ft, out_dir)};
   }
-  r.files.insert(r.files.begin() + 2, "survey.json");
+  std::vector<std::string> drawn;
+  for (const report::FigureFiles& f : figures)
+    for (const std::string& file : {f.svg, f.png}) drawn.push_back(std::filesystem::path(file).filename().string());
+  if (!drawn.empty()) j["figures"] = drawn;
+  // survey.json before the figures are drawn: the numbers are kept when they cannot be.
+  vehicle::write_file_atomically(out_dir + "/survey.json", j.dump(2) + "\n");
+  r.files.push_back("survey.json");
+  if (!figures.empty()) report::render(figures, out_dir);
+  r.files.insert(r.files.end(), drawn.begin(), drawn.end());
   r.summary = j;
   return r;
 }

@@ -128,7 +128,8 @@ void TelemetryLog::sample(const VehicleState& v, const std::optional<vehicle::Tr
                        truth->thrust_right_n, truth->north_m, truth->east_m);
     row += field(true_turbidity_ntu);
   } else if (with_truth_) {
-    row += std::string(columns(true).size() - columns(false).size(), ',');  // the truth not known: empty fields
+    static const std::size_t truth_columns = columns(true).size() - columns(false).size();
+    row += std::string(truth_columns, ',');  // the truth not known: empty fields
   }
   row += "\n";
   if (std::fputs(row.c_str(), csv_) < 0 || std::fflush(csv_) != 0)
