@@ -28,6 +28,18 @@ trap 'rm -rf "$tmp"' EXIT
 # and the heave->yaw feed-forward on, whose multiply the paper's controller does not pay.
 controller=(--heave-pi 750.85,188.51 --yaw-pi 147.80,46.61 --heave-to-yaw-ff -0.1016)
 step_worst=0 step_sum=0 steps=0 speeds=""
+# Adds one run's "... max N cycles, mean M (K steps) ..." to the worst step and the mean.
+add_steps() {
+  local worst mean n
+  worst=$(sed -E 's/.*max ([0-9]+) cycles.*/\1/' <<<"$1")
+  mean=$(sed -E 's/.*mean ([0-9]+) .*/\1/' <<<"$1")
+  n=$(sed -E 's/.*\(([0-9]+) steps\).*/\1/' <<<"$1")
+  [[ "$worst" =~ ^[0-9]+$ && "$mean" =~ ^[0-9]+$ && "$n" =~ ^[0-9]+$ ]] ||
+    { echo "firmware_budget: cannot read the cycle counts from: $1" >&2; exit 2; }
+  [ "$worst" -gt "$step_worst" ] && step_worst=$worst
+  step_sum=$((step_sum + mean * n))
+  steps=$((steps + n))
+}
 for scenario in 1 2; do
   if ! "$microrov" fil --scenario $scenario --duration "$duration" --elf "$elf" "${controller[@]}" \
       --out "$tmp/fil$scenario.csv" >"$tmp/fil.out" 2>&1; then
@@ -37,14 +49,7 @@ for scenario in 1 2; do
   fi
   # "emulator: S emulated s per wall s; control step: max N cycles, mean M (K steps)"
   line=$(grep '^emulator:' "$tmp/fil.out")
-  worst=$(sed -E 's/.*max ([0-9]+) cycles.*/\1/' <<<"$line")
-  mean=$(sed -E 's/.*mean ([0-9]+) .*/\1/' <<<"$line")
-  n=$(sed -E 's/.*\(([0-9]+) steps\).*/\1/' <<<"$line")
-  [[ "$worst" =~ ^[0-9]+$ && "$mean" =~ ^[0-9]+$ && "$n" =~ ^[0-9]+$ ]] ||
-    { echo "firmware_budget: cannot read the cycle counts from: $line" >&2; exit 2; }
-  [ "$worst" -gt "$step_worst" ] && step_worst=$worst
-  step_sum=$((step_sum + mean * n))
-  steps=$((steps + n))
+  add_steps "$line"
   speeds="$speeds $(sed -E 's/^emulator: ([0-9.]+) emulated.*/\1/' <<<"$line")x"
 done
 # And a survey: surge legs through the ground station (MANUAL_CONTROL x mixed with the yaw loop).
@@ -57,14 +62,7 @@ fi
 # "firmware: control step max N cycles, mean M (K steps); R resets"
 line=$(grep '^firmware: control step' "$tmp/station.out") ||
   { echo "firmware_budget: no control-step line from microrov station:" >&2; cat "$tmp/station.out" >&2; exit 2; }
-worst=$(sed -E 's/.*max ([0-9]+) cycles.*/\1/' <<<"$line")
-mean=$(sed -E 's/.*mean ([0-9]+) .*/\1/' <<<"$line")
-n=$(sed -E 's/.*\(([0-9]+) steps\).*/\1/' <<<"$line")
-[[ "$worst" =~ ^[0-9]+$ && "$mean" =~ ^[0-9]+$ && "$n" =~ ^[0-9]+$ ]] ||
-  { echo "firmware_budget: cannot read the cycle counts from: $line" >&2; exit 2; }
-[ "$worst" -gt "$step_worst" ] && step_worst=$worst
-step_sum=$((step_sum + mean * n))
-steps=$((steps + n))
+add_steps "$line"
 step_mean=$((step_sum / steps))
 
 pct() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", 100 * a / b }'; }
