@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -166,18 +168,22 @@ TEST(Figure, NonFiniteValuesThrowNamingFigureSeriesAndIndex) {
   EXPECT_THROW(write_figure(f, dir.str()), std::invalid_argument);
 }
 
+// write_figure() refuses f once changed, with a message holding every needle.
+template <typename Change>
+void expect_refused(Figure f, Change change, const std::string& dir, std::initializer_list<std::string> needles) {
+  change(f);
+  try {
+    write_figure(f, dir);
+    ADD_FAILURE() << "expected std::invalid_argument for " << *std::prev(needles.end());
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    for (const std::string& needle : needles) EXPECT_NE(m.find(needle), std::string::npos) << m;
+  }
+}
+
 TEST(Figure, MalformedSeriesAndLayoutThrow) {
   TempDir dir;
-  auto expect_throw = [&](auto change, const std::string& needle) {
-    Figure f = sample_figure();
-    change(f);
-    try {
-      write_figure(f, dir.str());
-      ADD_FAILURE() << "expected std::invalid_argument for " << needle;
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
-  };
+  auto expect_throw = [&](auto change, const std::string& needle) { expect_refused(sample_figure(), change, dir.str(), {needle}); };
   expect_throw([](Figure& f) { f.panels[1].series[0].y.pop_back(); }, "x has 3 values, y has 2");
   expect_throw([](Figure& f) { f.panels[1].series[0].y_low.pop_back(); }, "y_low and y_high");
   expect_throw([](Figure& f) { f.panels[1].series[0].y_high.clear(); }, "y_low and y_high");
@@ -313,16 +319,7 @@ TEST(Figure, PaletteSeriesWritesXYColorColumns) {
 TEST(Figure, MalformedColorThrowsNamingTheSeries) {
   TempDir dir;
   auto expect_throw = [&](auto change, const std::string& needle) {
-    Figure f = palette_figure();
-    change(f);
-    try {
-      write_figure(f, dir.str());
-      ADD_FAILURE() << "expected std::invalid_argument for " << needle;
-    } catch (const std::invalid_argument& e) {
-      const std::string m = e.what();
-      EXPECT_NE(m.find("figure 'fig09_track'"), std::string::npos) << m;
-      EXPECT_NE(m.find(needle), std::string::npos) << m;
-    }
+    expect_refused(palette_figure(), change, dir.str(), {"figure 'fig09_track'", needle});
   };
   expect_throw([](Figure& f) { f.panels[0].series[0].color.pop_back(); }, "series 'track' (panel 1): color has 4 values, x has 5");
   expect_throw([](Figure& f) { f.panels[0].series[0].color[3] = std::numeric_limits<double>::infinity(); },

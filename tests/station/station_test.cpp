@@ -19,33 +19,14 @@
 #include "microrov/station/sim_transport.hpp"
 #include "microrov/station/telemetry_log.hpp"
 #include "microrov/sysid/id_data.hpp"
+#include "test_files.hpp"
 
 namespace microrov::station {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh directory per test.
-std::string temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("microrov-station-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
-
-std::string write_mission(const std::string& dir, const std::string& text) {
-  const std::string path = dir + "/mission.toml";
-  std::ofstream(path) << text;
-  return path;
-}
-
-const char* scenario_one = R"(name = "Scenario I, short"
-[[step]]
-action = "gains"
-heave = [750.85, 188.51]
-yaw = [147.80, 46.61]
-ff = -0.1016
-[[step]]
+const std::string scenario_one = "name = \"Scenario I, short\"\n" + tuned_gains + R"([[step]]
 action = "setpoint"
 depth = 0.5
 yaw = 0.0

@@ -4,8 +4,6 @@
 #include "microrov/station/survey.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <algorithm>
 #include <filesystem>
@@ -24,23 +22,12 @@
 #include "microrov/station/telemetry_log.hpp"
 #include "microrov/vehicle/dynamics.hpp"
 #include "microrov/vehicle/turbidity.hpp"
+#include "test_files.hpp"
 
 namespace microrov::station {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("microrov-survey-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
-
-std::string write_file(const std::string& path, const std::string& text) {
-  std::ofstream(path) << text;
-  return path;
-}
 
 std::string mission_path(const char* name) { return std::string(MICROROV_SOURCE_DIR) + "/data/missions/" + name; }
 
@@ -82,6 +69,9 @@ double reading_noise_ntu() {
   return p.noise_v * p.ntu_per_volt;
 }
 
+// The start of a survey mission: the tuned controller, armed.
+const std::string tuned_and_armed = tuned_gains + "[[step]]\naction = \"arm\"\n";
+
 // Flies a mission file and closes the log; returns the log's CSV path.
 std::string fly(Transport& t, const std::string& mission, const std::string& log_dir, MissionResult* result = nullptr) {
   Station st(t);
@@ -96,7 +86,7 @@ std::string fly(Transport& t, const std::string& mission, const std::string& log
 }
 
 TEST(SurveySim, ProfileMissionRecoversTheWatersVerticalProfileWithinTheSensorNoise) {
-  const std::string dir = temp_dir("profile");
+  const std::string dir = temp_dir("survey-profile");
   SimTransport t({});
   const std::string csv = fly(t, mission_path("survey-profile.toml"), dir + "/log");
   const SurveyResult r = make_survey(csv, dir + "/out");
@@ -131,16 +121,9 @@ TEST(SurveySim, ProfileMissionRecoversTheWatersVerticalProfileWithinTheSensorNoi
 }
 
 TEST(SurveySim, HeadingHeldWithinTheScenarioTwoToleranceWhileSurging) {
-  const std::string dir = temp_dir("legs");
+  const std::string dir = temp_dir("survey-legs");
   SimTransport t({});
-  const std::string mission = write_file(dir + "/legs.toml", R"(
-[[step]]
-action = "gains"
-heave = [750.85, 188.51]
-yaw = [147.80, 46.61]
-ff = -0.1016
-[[step]]
-action = "arm"
+  const std::string mission = write_file(dir + "/legs.toml", tuned_and_armed + R"(
 [[step]]
 action = "leg"
 heading_deg = 0
@@ -184,7 +167,7 @@ duration_s = 30
 }
 
 TEST(SurveySim, TurbiditySensorAtARailIsFlaggedInTheLogAndNeverANumber) {
-  const std::string dir = temp_dir("rail");
+  const std::string dir = temp_dir("survey-rail");
   SimTransport t({});
   Station st(t);
   TelemetryLog log(dir + "/log", true);
@@ -237,17 +220,10 @@ TEST(SurveySim, TurbiditySensorAtARailIsFlaggedInTheLogAndNeverANumber) {
 }
 
 TEST(SurveyFil, ProfileOnTheFirmwareInTheEmulator) {
-  const std::string dir = temp_dir("fil");
+  const std::string dir = temp_dir("survey-fil");
   if (fil::default_firmware_elf().empty()) GTEST_SKIP() << "this build has no firmware";
   FilTransport t({});
-  const std::string mission = write_file(dir + "/cast.toml", R"(
-[[step]]
-action = "gains"
-heave = [750.85, 188.51]
-yaw = [147.80, 46.61]
-ff = -0.1016
-[[step]]
-action = "arm"
+  const std::string mission = write_file(dir + "/cast.toml", tuned_and_armed + R"(
 [[step]]
 action = "profile"
 from = 0.5
@@ -289,7 +265,7 @@ TEST(DeadReckoning, ReachesTheSteadySpeedOfTheSurgeModelAlongTheHeading) {
 }
 
 TEST(Survey, BadLogsAreRefusedWithTheirLine) {
-  const std::string dir = temp_dir("badlog");
+  const std::string dir = temp_dir("survey-badlog");
   const std::string header = "t,depth_m,depth_sp_m,north_m,east_m,turbidity_ntu,turbidity_status\n";
   struct Case {
     std::string text, message;
@@ -317,7 +293,7 @@ TEST(Survey, BadLogsAreRefusedWithTheirLine) {
 }
 
 TEST(Mission, SurveyStepsAreCheckedWithTheirLine) {
-  const std::string dir = temp_dir("badsurvey");
+  const std::string dir = temp_dir("survey-badsurvey");
   struct Case {
     const char* text;
     const char* message;
@@ -333,7 +309,7 @@ TEST(Mission, SurveyStepsAreCheckedWithTheirLine) {
       {"[[step]]\naction = \"surge\"\nsurge = -2\n", "'surge' needs surge within -1 .. 1"},
   };
   for (const Case& c : cases) {
-    const std::string path = write_file(dir + "/mission.toml", c.text);
+    const std::string path = write_mission(dir, c.text);
     try {
       load_mission(path);
       ADD_FAILURE() << "accepted: " << c.text;
