@@ -11,5 +11,5 @@ target_link_libraries(tune_bench PRIVATE microrov::tune benchmark::benchmark)
 microrov_warnings(tune_bench)
 
 add_executable(sysid_bench sysid_bench.cpp)
-target_link_libraries(sysid_bench PRIVATE microrov::sysid benchmark::benchmark)
+target_link_libraries(sysid_bench PRIVATE microrov::sysid microrov::excitation benchmark::benchmark)
 microrov_warnings(sysid_bench)

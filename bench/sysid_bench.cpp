@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "microrov/excitation/signals.hpp"
 #include "microrov/lti/time_response.hpp"
 #include "microrov/sysid/sysid.hpp"
 
@@ -21,7 +22,7 @@ const sysid::IdData& armax_record(std::size_t n) {
   static sysid::IdData d;
   if (made == n) return d;
   const lti::Poly a{1.0, -2.241, 1.552, -0.3099}, b{0.0, -3.201e-6, 6.678e-6}, c{1.0, -1.778, 0.8392};
-  const std::vector<double> u = sysid::random_binary(100.0, 8, n, 1);
+  const std::vector<double> u = excitation::random_binary(100.0, 8, n, 1);
   std::mt19937_64 rng(1001);
   std::normal_distribution<double> g(0.0, 1.0);
   std::vector<double> e(n);
@@ -65,11 +66,11 @@ BENCHMARK(BM_Iv4_321_1e5Samples)->Unit(benchmark::kMillisecond);
 
 // tfest of eq 30 on a 120 s multistep record at 50 Hz, with SRIVC start and OE refinement.
 void BM_Tfest_Eq30_6001Samples(benchmark::State& state) {
-  sysid::MultistepOptions o;
+  excitation::MultistepOptions o;
   o.duration_s = 120.0;
   o.ts = 0.02;
   o.amplitude = 10.0;
-  const std::vector<double> u = sysid::multistep(o);
+  const std::vector<double> u = excitation::multistep(o);
   std::vector<double> t(u.size());
   for (std::size_t k = 0; k < t.size(); ++k) t[k] = 0.02 * static_cast<double>(k);
   const lti::TransferFunction g({0.001124, 0.0007853}, {1.0, 0.4956, 0.1273});

@@ -1,4 +1,7 @@
 include(GoogleTest)
+add_subdirectory(architecture)
+add_subdirectory(io)
+add_subdirectory(excitation)
 add_subdirectory(lti)
 add_subdirectory(control)
 add_subdirectory(link)

@@ -14,7 +14,7 @@ add_executable(microrov
   fil.cpp
   station.cpp
   survey.cpp)
-target_link_libraries(microrov PRIVATE microrov::lti microrov::sysid microrov::vehicle microrov::tune microrov::report microrov::fil microrov::station CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(microrov PRIVATE microrov::lti microrov::sysid microrov::vehicle microrov::tune microrov::report microrov::io microrov::fil microrov::station CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 microrov_warnings(microrov)
 # CLI11, nlohmann-json and Eigen (through lti) are header-heavy: parse them once for all the
 # subcommands instead of once per file (about a third of the CLI's build time).

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "cli_support.hpp"
+#include "microrov/io/atomic_file.hpp"
 #include "microrov/vehicle/record.hpp"
 #include "reproduce_pipeline.hpp"
 
@@ -53,13 +54,13 @@ void run(ReproduceArgs a) {
   for (const ScenarioRun& run : r.scenarios) run.record.write((fs::path(s.out) / scenario_file(run)).string());
   nlohmann::json j = results_json(r);
   for (const auto& [key, m] : j["identification"].items())
-    vehicle::write_file_atomically((fs::path(s.out) / "models" / (key + ".json")).string(), m.dump(2) + "\n");
+    io::write_file_atomically((fs::path(s.out) / "models" / (key + ".json")).string(), m.dump(2) + "\n");
   progress(s.figures ? "report: figures (gnuplot), report.md, report.html" : "report: report.md, report.html", 0.92);
   write_report(r, j);
   r.timings_s["report"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count();
   r.timings_s["total"] = elapsed();
   j["timings_s"] = r.timings_s;
-  vehicle::write_file_atomically((fs::path(s.out) / "results.json").string(), j.dump(2) + "\n");
+  io::write_file_atomically((fs::path(s.out) / "results.json").string(), j.dump(2) + "\n");
   progress(fmt::format("done: {}", (fs::path(s.out) / "report.html").string()), 1.0);
 
   if (a.json) {

@@ -4,5 +4,5 @@ add_library(microrov_report
   table.cpp)
 add_library(microrov::report ALIAS microrov_report)
 target_include_directories(microrov_report PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(microrov_report PUBLIC microrov::vehicle)
+target_link_libraries(microrov_report PRIVATE microrov::io)
 microrov_warnings(microrov_report)

@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "microrov/vehicle/record.hpp"
+#include "microrov/io/atomic_file.hpp"
 
 namespace microrov::report {
 namespace {
@@ -491,8 +491,8 @@ void write_report(const Document& d, const std::string& dir) {
   if (ec) throw std::runtime_error(dir + ": cannot create directory: " + ec.message());
   // Build both before writing either, so a missing figure leaves no half-updated report.
   const std::string md = d.markdown(dir), html = d.html(dir);
-  vehicle::write_file_atomically((fs::path(dir) / "report.md").string(), md);
-  vehicle::write_file_atomically((fs::path(dir) / "report.html").string(), html);
+  io::write_file_atomically((fs::path(dir) / "report.md").string(), md);
+  io::write_file_atomically((fs::path(dir) / "report.html").string(), html);
 }
 
 }  // namespace microrov::report

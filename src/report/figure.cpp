@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "microrov/vehicle/record.hpp"
+#include "microrov/io/atomic_file.hpp"
 
 namespace microrov::report {
 namespace {
@@ -227,7 +227,7 @@ std::vector<std::vector<int>> write_data(const Figure& f, const std::string& pat
       ++next;
     }
   }
-  vehicle::write_file_atomically(path, head.str() + body.str());
+  io::write_file_atomically(path, head.str() + body.str());
   return block;
 }
 
@@ -404,7 +404,7 @@ void write_script(const Figure& f, const std::vector<std::vector<int>>& blocks, 
   gp << "\n";
   if (multiplot) gp << "  unset multiplot\n";
   gp << "  set output\n}\n";
-  vehicle::write_file_atomically(path, gp.str());
+  io::write_file_atomically(path, gp.str());
 }
 
 std::string shell_quote(const std::string& s) {

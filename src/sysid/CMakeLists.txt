@@ -17,7 +17,6 @@ add_library(microrov_sysid
   predict.cpp
   regression.cpp
   resid.cpp
-  signals.cpp
   tfest.cpp)
 add_library(microrov::sysid ALIAS microrov_sysid)
 target_include_directories(microrov_sysid PUBLIC ${PROJECT_SOURCE_DIR}/include)

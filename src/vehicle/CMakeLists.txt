@@ -19,6 +19,6 @@ add_library(microrov_vehicle
   turbidity.cpp)
 add_library(microrov::vehicle ALIAS microrov_vehicle)
 target_include_directories(microrov_vehicle PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(microrov_vehicle PUBLIC microrov::lti microrov::sysid microrov::control nlohmann_json::nlohmann_json
-                      PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(microrov_vehicle PUBLIC microrov::lti microrov::excitation microrov::control nlohmann_json::nlohmann_json
+                      PRIVATE microrov::io tomlplusplus::tomlplusplus)
 microrov_warnings(microrov_vehicle)

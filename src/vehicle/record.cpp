@@ -5,6 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "microrov/io/atomic_file.hpp"
+
 namespace microrov::vehicle {
 
 Record::Record(std::vector<std::string> columns) : columns_(std::move(columns)), data_(columns_.size()) {
@@ -32,21 +34,6 @@ const std::vector<std::string>& telemetry_columns() {
   return c;
 }
 
-void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error(path + ": cannot open for writing");
-    f << text;
-    f.flush();
-    if (!f) throw std::runtime_error(path + ": write failed");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot rename the temporary file into place");
-  }
-}
-
 void Record::write(const std::string& path) const {
   std::string out;
   out.reserve(rows() * columns_.size() * 12 + 256);
@@ -66,8 +53,8 @@ void Record::write(const std::string& path) const {
     }
     out += '\n';
   }
-  write_file_atomically(path, out);
-  write_file_atomically(path + ".json", meta_.dump(2) + "\n");
+  io::write_file_atomically(path, out);
+  io::write_file_atomically(path + ".json", meta_.dump(2) + "\n");
 }
 
 }  // namespace microrov::vehicle

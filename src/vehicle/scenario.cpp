@@ -60,9 +60,9 @@ OpenLoopOptions default_open_loop(Axis axis, std::uint64_t seed) {
 
 Record run_open_loop(Plant& plant, const VehicleParams& p, const OpenLoopOptions& opt) {
   const double period = 1.0 / p.control_rate_hz;
-  sysid::MultistepOptions ex = opt.excitation;
+  excitation::MultistepOptions ex = opt.excitation;
   ex.ts = period;
-  const std::vector<double> u = sysid::multistep(ex);
+  const std::vector<double> u = excitation::multistep(ex);
   const Commands hold = plant.settle(opt.depth_m, std::nullopt);
   Record rec(telemetry_columns());
   for (std::size_t k = 0; k < u.size(); ++k) {

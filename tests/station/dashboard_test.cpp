@@ -331,7 +331,7 @@ TEST(Dashboard, TheRealPageHasTheElementsItsScriptUses) {
   FakeStation st;
   DashboardOptions o;
   o.port = 0;
-  o.assets_dir = MICROROV_SOURCE_DIR "/station/web";
+  o.assets_dir = MICROROV_SOURCE_DIR "/src/station/web";
   Dashboard d(o, st.snapshot(), st.command());
   httplib::Client c("127.0.0.1", d.port());
   auto page = c.Get("/");

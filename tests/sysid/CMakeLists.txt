@@ -1,11 +1,10 @@
 add_executable(sysid_tests
-  signals_test.cpp
   id_data_test.cpp
   arx_test.cpp
   armax_test.cpp
   tfest_test.cpp
   validation_test.cpp
   end_to_end_test.cpp)
-target_link_libraries(sysid_tests PRIVATE microrov::sysid microrov::vehicle GTest::gtest_main)
+target_link_libraries(sysid_tests PRIVATE microrov::sysid microrov::excitation microrov::vehicle GTest::gtest_main)
 microrov_warnings(sysid_tests)
 gtest_discover_tests(sysid_tests DISCOVERY_TIMEOUT 60)

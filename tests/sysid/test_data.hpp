@@ -6,9 +6,16 @@
 #include <random>
 #include <vector>
 
+#include "microrov/excitation/signals.hpp"
 #include "microrov/sysid/filter.hpp"
 #include "microrov/sysid/id_data.hpp"
-#include "microrov/sysid/signals.hpp"
+
+namespace microrov::sysid {
+// The sysid tests excite their models with the project's own signals.
+using excitation::multistep;
+using excitation::MultistepOptions;
+using excitation::random_binary;
+}  // namespace microrov::sysid
 
 namespace microrov::sysid::testing {
 

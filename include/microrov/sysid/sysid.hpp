@@ -17,5 +17,4 @@
 #include "microrov/sysid/predict.hpp"
 #include "microrov/sysid/resid.hpp"
 #include "microrov/sysid/search.hpp"
-#include "microrov/sysid/signals.hpp"
 #include "microrov/sysid/tfest.hpp"

@@ -38,7 +38,4 @@ class Record {
 // The telemetry columns in the order the station writes them.
 const std::vector<std::string>& telemetry_columns();
 
-// Writes text to path via path.tmp, flush and rename; throws std::runtime_error naming the path.
-void write_file_atomically(const std::string& path, const std::string& text);
-
 }  // namespace microrov::vehicle

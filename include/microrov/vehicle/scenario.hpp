@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "microrov/sysid/signals.hpp"
+#include "microrov/excitation/signals.hpp"
 #include "microrov/vehicle/paper_models.hpp"
 #include "microrov/vehicle/plant.hpp"
 #include "microrov/vehicle/record.hpp"
@@ -19,7 +19,7 @@ enum class Axis { heave, yaw };
 struct OpenLoopOptions {
   Axis axis = Axis::heave;
   double depth_m = 1.0;        // trim depth the experiment starts from
-  sysid::MultistepOptions excitation;  // duration, amplitude (paper units), holds, seed
+  excitation::MultistepOptions excitation;  // duration, amplitude (paper units), holds, seed
 };
 
 // A setpoint that steps through values at given times (the first applies from t = 0).

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "microrov/io/atomic_file.hpp"
 #include "microrov/station/station.hpp"
 #include "microrov/vehicle/record.hpp"
 
@@ -161,7 +162,7 @@ nlohmann::json TelemetryLog::close(const nlohmann::json& metadata) {
   j["files"] = files_;
   j["csv_rows"] = rows_;
   j["events"] = events_;
-  vehicle::write_file_atomically(dir_ + "/" + stem_ + ".json", j.dump(2) + "\n");
+  io::write_file_atomically(dir_ + "/" + stem_ + ".json", j.dump(2) + "\n");
   if (csv_) std::fclose(csv_);
   if (tlog_) std::fclose(tlog_);
   csv_ = tlog_ = nullptr;

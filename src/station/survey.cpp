@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "finite_or_null.hpp"
+#include "microrov/io/atomic_file.hpp"
 #include "microrov/report/figure.hpp"
 #include "microrov/vehicle/record.hpp"
 
@@ -139,7 +140,7 @@ SurveyResult make_survey(const std::string& log_csv, const std::string& out_dir,
                        std::isfinite(status[i]) ? static_cast<int>(status[i]) : 2);
   }
   r.track_length_m = run;
-  vehicle::write_file_atomically(out_dir + "/survey.csv", csv);
+  io::write_file_atomically(out_dir + "/survey.csv", csv);
   r.files.push_back("survey.csv");
 
   // The profile: settled readings binned by the measured depth.
@@ -177,7 +178,7 @@ SurveyResult make_survey(const std::string& log_csv, const std::string& out_dir,
     pcsv += "\n";
     r.profile.push_back(b);
   }
-  vehicle::write_file_atomically(out_dir + "/profile.csv", pcsv);
+  io::write_file_atomically(out_dir + "/profile.csv", pcsv);
   r.files.push_back("profile.csv");
 
   nlohmann::json j;
@@ -320,7 +321,7 @@ SurveyResult make_survey(const std::string& log_csv, const std::string& out_dir,
     for (const std::string& file : {f.svg, f.png}) drawn.push_back(std::filesystem::path(file).filename().string());
   if (!drawn.empty()) j["figures"] = drawn;
   // survey.json before the figures are drawn: the numbers are kept when they cannot be.
-  vehicle::write_file_atomically(out_dir + "/survey.json", j.dump(2) + "\n");
+  io::write_file_atomically(out_dir + "/survey.json", j.dump(2) + "\n");
   r.files.push_back("survey.json");
   if (!figures.empty()) report::render(figures, out_dir);
   r.files.insert(r.files.end(), drawn.begin(), drawn.end());

@@ -1,10 +1,10 @@
-#include "microrov/sysid/signals.hpp"
+#include "microrov/excitation/signals.hpp"
 
 #include <cmath>
 #include <random>
 #include <stdexcept>
 
-namespace microrov::sysid {
+namespace microrov::excitation {
 
 std::vector<double> multistep(const MultistepOptions& o) {
   if (!(o.ts > 0.0) || !(o.duration_s > 0.0)) throw std::invalid_argument("multistep: duration and ts must be positive");
@@ -77,4 +77,4 @@ std::vector<double> random_binary(double amplitude, int hold_samples, std::size_
   return u;
 }
 
-}  // namespace microrov::sysid
+}  // namespace microrov::excitation

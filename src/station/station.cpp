@@ -4,6 +4,7 @@
 #include <cmath>
 #include <thread>
 
+#include "microrov/io/atomic_file.hpp"
 #include "microrov/link/vehicle_flags.hpp"
 #include "microrov/station/telemetry_log.hpp"
 #include "microrov/vehicle/record.hpp"
@@ -304,7 +305,7 @@ std::optional<std::size_t> Station::save_params(const std::string& path) {
   if (!read_all_params()) return std::nullopt;
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [id, v] : v_.params) j[id] = v;
-  vehicle::write_file_atomically(path, j.dump(2) + "\n");
+  io::write_file_atomically(path, j.dump(2) + "\n");
   return j.size();
 }
 

@@ -15,7 +15,7 @@ add_library(microrov::station ALIAS microrov_station)
 target_include_directories(microrov_station PUBLIC ${PROJECT_SOURCE_DIR}/include
                                             PRIVATE ${PROJECT_SOURCE_DIR}/firmware)  # fw::Vehicle for --sim
 target_link_libraries(microrov_station PUBLIC microrov::link microrov::vehicle nlohmann_json::nlohmann_json
-                                       PRIVATE microrov::fil microrov::report fmt::fmt tomlplusplus::tomlplusplus)
+                                       PRIVATE microrov::fil microrov::report microrov::io fmt::fmt tomlplusplus::tomlplusplus)
 microrov_warnings(microrov_station)
 
 # The dashboard: cpp-httplib (Debian builds it as a library, with TLS and compression switched on,

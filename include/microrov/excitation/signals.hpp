@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace microrov::sysid {
+namespace microrov::excitation {
 
 // Steps between levels held for random durations, as the paper's Fig 5: levels drawn from
 // offset + amplitude * {-1, -0.5, 0, 0.5, 1} (levels_bipolar = false: {0, 0.25, 0.5, 0.75, 1}),
@@ -33,4 +33,4 @@ std::vector<double> prbs(int order, double amplitude, int hold_samples, std::siz
 // Random binary signal: +/-amplitude switching with probability 1/2 every hold_samples samples.
 std::vector<double> random_binary(double amplitude, int hold_samples, std::size_t n, std::uint64_t seed);
 
-}  // namespace microrov::sysid
+}  // namespace microrov::excitation

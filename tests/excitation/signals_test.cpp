@@ -1,11 +1,11 @@
-#include "microrov/sysid/signals.hpp"
+#include "microrov/excitation/signals.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
 
-namespace microrov::sysid {
+namespace microrov::excitation {
 namespace {
 
 TEST(Multistep, LevelsHoldsAndSeed) {
@@ -85,4 +85,4 @@ TEST(RandomBinary, HoldsAndAmplitude) {
 }
 
 }  // namespace
-}  // namespace microrov::sysid
+}  // namespace microrov::excitation

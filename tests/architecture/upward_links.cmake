@@ -1,0 +1,12 @@
+# A dependency graph with one upward link (vehicle -> tune), for the test that the check fails.
+set(links_io "")
+set(links_excitation "")
+set(links_lti "")
+set(links_control "")
+set(links_link "")
+set(links_sysid "lti")
+set(links_vehicle "lti;excitation;control;io;tune")
+set(links_report "io")
+set(links_tune "lti;vehicle;control")
+set(links_fil "vehicle;link")
+set(links_station "link;vehicle;fil;report;io")

@@ -1,0 +1,4 @@
+add_executable(excitation_tests signals_test.cpp)
+target_link_libraries(excitation_tests PRIVATE microrov::excitation GTest::gtest_main)
+microrov_warnings(excitation_tests)
+gtest_discover_tests(excitation_tests DISCOVERY_TIMEOUT 60)
