@@ -4,6 +4,7 @@
 # octave-control); prints a note and exits 0 without Octave.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. bench/octave/side_by_side.sh
 bench=build/release/bench/lti_bench
 cli=build/release/apps/microrov/microrov
 if ! command -v octave-cli >/dev/null 2>&1; then
@@ -12,20 +13,10 @@ fi
 [ -x "$bench" ] || { echo "build first: cmake --preset release && cmake --build --preset release"; exit 1; }
 
 ours=$(mktemp); theirs=$(mktemp); trap 'rm -f "$ours" "$theirs"' EXIT
-"$bench" --benchmark_format=csv --benchmark_min_time=1 2>/dev/null |
-  awk -F, '/^"BM_/ { gsub(/"|BM_/, "", $1); unit=$5; gsub(/"/, "", unit);
-                     s = (unit=="ns") ? 1e-9 : (unit=="us") ? 1e-6 : (unit=="ms") ? 1e-3 : 1;
-                     print $1 "," $4 * s }' >"$ours"
+bench_seconds "$bench" >"$ours"
 octave-cli -q bench/octave/lti_compare.m 2>/dev/null >"$theirs"
 
-printf "%-26s %14s %14s %10s\n" "computation" "microrov" "octave" "ratio"
-while IFS=, read -r name t_ours; do
-  t_oct=$(awk -F, -v n="$name" '$1 == n { print $2 }' "$theirs")
-  [ -n "$t_oct" ] || continue
-  awk -v n="$name" -v a="$t_ours" -v b="$t_oct" 'function f(x) {
-        return x < 1e-3 ? sprintf("%.2f us", x * 1e6) : sprintf("%.2f ms", x * 1e3) }
-      BEGIN { printf "%-26s %14s %14s %9.0fx\n", n, f(a), f(b), b / a }'
-done <"$ours"
+print_times "$ours" "$theirs" "%9.0fx"
 
 echo
 echo "results (microrov | octave)"

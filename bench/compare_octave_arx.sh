@@ -5,6 +5,7 @@
 # exits 0 without Octave.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. bench/octave/side_by_side.sh
 build=${BUILD_DIR:-build/release}
 bench=$build/bench/sysid_bench
 cli=$build/apps/microrov/microrov
@@ -15,20 +16,10 @@ fi
 
 data=$(mktemp --suffix=.csv); ours=$(mktemp); theirs=$(mktemp); trap 'rm -f "$data" "$ours" "$theirs"' EXIT
 "$bench" --write-data "$data"
-"$bench" --benchmark_filter=Arx321 --benchmark_format=csv --benchmark_min_time=1 2>/dev/null |
-  awk -F, '/^"BM_/ { gsub(/"|BM_/, "", $1); unit=$5; gsub(/"/, "", unit);
-                     s = (unit=="ns") ? 1e-9 : (unit=="us") ? 1e-6 : (unit=="ms") ? 1e-3 : 1;
-                     print $1 "," $4 * s }' >"$ours"
+bench_seconds "$bench" --benchmark_filter=Arx321 >"$ours"
 octave-cli -q bench/octave/arx_compare.m "$data" 2>/dev/null >"$theirs"
 
-printf "%-26s %14s %14s %10s\n" "computation" "microrov" "octave" "ratio"
-while IFS=, read -r name t_ours; do
-  t_oct=$(awk -F, -v n="$name" '$1 == n { print $2 }' "$theirs")
-  [ -n "$t_oct" ] || continue
-  awk -v n="$name" -v a="$t_ours" -v b="$t_oct" 'function f(x) {
-        return x < 1e-3 ? sprintf("%.2f us", x * 1e6) : sprintf("%.2f ms", x * 1e3) }
-      BEGIN { printf "%-26s %14s %14s %9.1fx\n", n, f(a), f(b), b / a }'
-done <"$ours"
+print_times "$ours" "$theirs" "%9.1fx"
 
 echo
 echo "estimates, arx [3 2 1] (microrov | octave)"

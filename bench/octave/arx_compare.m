@@ -4,14 +4,8 @@
 % Usage: octave-cli -q bench/octave/arx_compare.m DATA.csv
 % Prints "name,seconds_per_call" and "result,key,value" lines.
 pkg load control
+addpath(fileparts(mfilename("fullpath")));  % timeit_loop.m
 1;
-function r = timeit_loop(f)
-  n = 0; t0 = tic;
-  do
-    f(); n++;
-  until toc(t0) > 1.0
-  r = toc(t0) / n;
-end
 
 args = argv();
 d = dlmread(args{1}, ',', 1, 0);   % columns t, u, y

@@ -1,14 +1,8 @@
 % The computations of bench/lti_bench.cpp in Octave's control package, timed the same way
 % (repeat until at least 1 s has passed). Prints "name,seconds_per_call" lines, then results.
 pkg load control
+addpath(fileparts(mfilename("fullpath")));  % timeit_loop.m
 1;
-function r = timeit_loop(f)
-  n = 0; t0 = tic; 
-  do
-    f(); n++;
-  until toc(t0) > 1.0
-  r = toc(t0) / n;
-end
 function s = step_info_octave(T)
   % MATLAB's stepinfo definitions applied to Octave's step response (Octave has no stepinfo).
   [y, t] = step(T);

@@ -189,21 +189,9 @@ PolyModel armax(const IdData& data, const ArmaxOrders& o, const PemOptions& opt)
   }
   detail::PemResult r = detail::minimise(problem, th, opt.search);
   m.set_parameters(r.theta.head(static_cast<Eigen::Index>(d)));
-  double lambda = 0.0;
-  const Eigen::MatrixXd cov = detail::pem_covariance(r.psi, r.eps, lambda);
-  m.covariance = cov.topLeftCorner(static_cast<Eigen::Index>(d), static_cast<Eigen::Index>(d));
-  m.noise_variance = lambda;
-
-  m.report.method = "armax: LS-IV start, then prediction-error minimisation (Gauss-Newton / Levenberg-Marquardt)";
-  m.report.initial_condition = to_string(opt.initial_condition);
-  m.report.termination = r.termination;
-  m.report.iterations = r.iterations;
-  m.report.history = r.history;
-  m.report.initial_loss = r.initial_loss;
-  m.report.samples = static_cast<std::size_t>(y.size());
-  m.report.parameters = d + static_cast<std::size_t>(nic);
-  m.report.criteria = criteria(r.eps.squaredNorm() / static_cast<double>(y.size()), m.report.samples, m.report.parameters);
-  m.report.fit_pct = detail::prediction_fit(y, r.eps);
+  detail::set_pem_results(m, r, y, d, static_cast<std::size_t>(nic),
+                          "armax: LS-IV start, then prediction-error minimisation (Gauss-Newton / Levenberg-Marquardt)",
+                          to_string(opt.initial_condition));
   return m;
 }
 

@@ -127,20 +127,9 @@ PolyModel oe(const IdData& data, const OeOrders& o, const PemOptions& opt) {
   }
   detail::PemResult r = detail::minimise(problem, th, opt.search);
   m.set_parameters(r.theta.head(static_cast<Eigen::Index>(d)));
-  double lambda = 0.0;
-  const MatrixXd cov = detail::pem_covariance(r.psi, r.eps, lambda);
-  m.covariance = cov.topLeftCorner(static_cast<Eigen::Index>(d), static_cast<Eigen::Index>(d));
-  m.noise_variance = lambda;
-  m.report.method = "oe: iv4 start, then prediction-error minimisation (Gauss-Newton / Levenberg-Marquardt)";
-  m.report.initial_condition = to_string(opt.initial_condition);
-  m.report.termination = r.termination;
-  m.report.iterations = r.iterations;
-  m.report.history = r.history;
-  m.report.initial_loss = r.initial_loss;
-  m.report.samples = data.size();
-  m.report.parameters = d + nic;
-  m.report.criteria = criteria(r.eps.squaredNorm() / static_cast<double>(data.size()), data.size(), d + nic);
-  m.report.fit_pct = detail::prediction_fit(Eigen::Map<const VectorXd>(data.y.data(), static_cast<Eigen::Index>(data.size())), r.eps);
+  detail::set_pem_results(m, r, Eigen::Map<const VectorXd>(data.y.data(), static_cast<Eigen::Index>(data.size())), d, nic,
+                          "oe: iv4 start, then prediction-error minimisation (Gauss-Newton / Levenberg-Marquardt)",
+                          to_string(opt.initial_condition));
   return m;
 }
 

@@ -349,21 +349,10 @@ IdTf tfest(const IdData& data, int np, int nz, const TfestOptions& opt) {
   m.data_ts = data.ts;
   m.input_name = data.input_names[0];
   m.output_name = data.output_name;
-  double lambda = 0.0;
-  const MatrixXd cov = detail::pem_covariance(r.psi, r.eps, lambda);
-  m.covariance = cov.topLeftCorner(static_cast<Index>(d), static_cast<Index>(d));
-  m.noise_variance = lambda;
-  m.report.method = "tfest: SRIVC start (" + std::to_string(srivc_done) +
-                    " iterations), then output-error minimisation (Gauss-Newton / Levenberg-Marquardt)";
-  m.report.initial_condition = to_string(opt.initial_condition);
-  m.report.termination = r.termination;
-  m.report.iterations = r.iterations;
-  m.report.history = r.history;
-  m.report.initial_loss = r.initial_loss;
-  m.report.samples = data.size();
-  m.report.parameters = d + nic;
-  m.report.criteria = criteria(r.eps.squaredNorm() / static_cast<double>(data.size()), data.size(), d + nic);
-  m.report.fit_pct = detail::prediction_fit(Eigen::Map<const VectorXd>(data.y.data(), static_cast<Index>(data.size())), r.eps);
+  detail::set_pem_results(m, r, Eigen::Map<const VectorXd>(data.y.data(), static_cast<Index>(data.size())), d, nic,
+                          "tfest: SRIVC start (" + std::to_string(srivc_done) +
+                              " iterations), then output-error minimisation (Gauss-Newton / Levenberg-Marquardt)",
+                          to_string(opt.initial_condition));
   return m;
 }
 
