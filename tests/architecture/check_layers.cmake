@@ -4,7 +4,10 @@
 # - a library links only libraries of lower layers (LINKS: the file microrov_write_links wrote);
 # - its sources and headers include only its own headers and those of what it links, directly or
 #   through them; the firmware includes only the freestanding control and link.
-# cmake -DSOURCE_DIR=.. -DLINKS=.. [-DLAYERS_FILE=..] -P check_layers.cmake; fails naming each fault.
+# - the picture in docs/architecture.md (GRAPH, docs/img/libraries.dot from scripts/library-graph.sh)
+#   has exactly these links.
+# cmake -DSOURCE_DIR=.. -DLINKS=.. [-DGRAPH=..] [-DLAYERS_FILE=..] -P check_layers.cmake; fails naming
+# each fault.
 cmake_minimum_required(VERSION 3.25)
 if(NOT LAYERS_FILE)
   set(LAYERS_FILE ${SOURCE_DIR}/cmake/layers.cmake)
@@ -82,6 +85,32 @@ foreach(lib IN LISTS all_libs)
   check_includes(${lib} include/microrov/${lib})
 endforeach()
 check_includes(firmware firmware)
+
+# The drawn graph against the build's.
+if(GRAPH)
+  file(STRINGS ${GRAPH} edges REGEX "// microrov_[a-z_]+ -> microrov_[a-z_]+$")
+  set(drawn "")
+  foreach(e IN LISTS edges)
+    string(REGEX MATCH "// microrov_([a-z_]+) -> microrov_([a-z_]+)$" _ "${e}")
+    list(APPEND drawn "${CMAKE_MATCH_1}->${CMAKE_MATCH_2}")
+  endforeach()
+  set(built "")
+  foreach(lib IN LISTS all_libs)
+    foreach(dep IN LISTS links_${lib})
+      list(APPEND built "${lib}->${dep}")
+    endforeach()
+  endforeach()
+  foreach(e IN LISTS built)
+    if(NOT e IN_LIST drawn)
+      list(APPEND faults "the link ${e} is missing from ${GRAPH} (run scripts/library-graph.sh)")
+    endif()
+  endforeach()
+  foreach(e IN LISTS drawn)
+    if(NOT e IN_LIST built)
+      list(APPEND faults "${GRAPH} draws ${e}, which the build does not link (run scripts/library-graph.sh)")
+    endif()
+  endforeach()
+endif()
 
 list(LENGTH faults n)
 if(n GREATER 0)
