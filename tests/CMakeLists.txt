@@ -1,4 +1,11 @@
 include(GoogleTest)
+
+# microrov_test_headers(target [headers..]): a suite's heavy headers, GoogleTest and the given
+# ones, parsed once for all its files instead of once per file (3-4 s of compile a file).
+function(microrov_test_headers target)
+  target_precompile_headers(${target} PRIVATE <gtest/gtest.h> ${ARGN})
+endfunction()
+
 add_subdirectory(architecture)
 add_subdirectory(io)
 add_subdirectory(excitation)

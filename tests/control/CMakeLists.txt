@@ -1,6 +1,7 @@
 add_executable(control_tests mimo_test.cpp pi_test.cpp)
 target_link_libraries(control_tests PRIVATE microrov::control GTest::gtest_main)
 microrov_warnings(control_tests)
+microrov_test_headers(control_tests)
 gtest_discover_tests(control_tests DISCOVERY_TIMEOUT 60)
 
 # The shared controller code as the firmware compiles it: C++14, freestanding, no exceptions.

@@ -46,6 +46,7 @@ if(TARGET firmware)
   add_dependencies(fil_tests firmware)
 endif()
 microrov_warnings(fil_tests)
+microrov_test_headers(fil_tests <nlohmann/json.hpp>)
 # Under LeakSanitizer: simavr keeps its symbol table and IRQ names until exit.
 gtest_discover_tests(fil_tests TEST_PREFIX fil. DISCOVERY_TIMEOUT 120
                      PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")

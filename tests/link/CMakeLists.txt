@@ -1,6 +1,7 @@
 add_executable(link_tests crc_test.cpp messages_test.cpp decoder_test.cpp link_stats_test.cpp)
 target_link_libraries(link_tests PRIVATE microrov::link GTest::gtest_main)
 microrov_warnings(link_tests)
+microrov_test_headers(link_tests)
 # Prefixed so that `ctest -R link` selects the whole library.
 gtest_discover_tests(link_tests TEST_PREFIX link. DISCOVERY_TIMEOUT 60)
 

@@ -10,4 +10,5 @@ add_executable(lti_tests
   transfer_function_test.cpp)
 target_link_libraries(lti_tests PRIVATE microrov::lti microrov::vehicle GTest::gtest_main)
 microrov_warnings(lti_tests)
+microrov_test_headers(lti_tests <Eigen/Dense>)
 gtest_discover_tests(lti_tests DISCOVERY_TIMEOUT 60)

@@ -3,6 +3,7 @@ target_link_libraries(station_tests PRIVATE microrov::station microrov::sysid mi
                                             GTest::gtest_main)
 target_compile_definitions(station_tests PRIVATE MICROROV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 microrov_warnings(station_tests)
+microrov_test_headers(station_tests <nlohmann/json.hpp>)
 if(TARGET firmware)
   add_dependencies(station_tests firmware)
 endif()

@@ -29,7 +29,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string mission_path(const char* name) { return std::string(MICROROV_SOURCE_DIR) + "/data/missions/" + name; }
+// Built by appending: GCC 12 warns (-Warray-bounds, a false positive) on operator+ of a short
+// literal path, so whether it builds would depend on where the tree is checked out.
+std::string mission_path(const char* name) {
+  std::string p = MICROROV_SOURCE_DIR;
+  p += "/data/missions/";
+  p += name;
+  return p;
+}
 
 // A log's columns by name (empty fields: NaN).
 struct Csv {

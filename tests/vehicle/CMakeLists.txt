@@ -8,4 +8,5 @@ add_executable(vehicle_tests
   turbidity_test.cpp)
 target_link_libraries(vehicle_tests PRIVATE microrov::vehicle GTest::gtest_main)
 microrov_warnings(vehicle_tests)
+microrov_test_headers(vehicle_tests <Eigen/Dense> <nlohmann/json.hpp>)
 gtest_discover_tests(vehicle_tests DISCOVERY_TIMEOUT 60)
