@@ -78,18 +78,17 @@ void run(const StationArgs& a) {
   }
 
   std::unique_ptr<station::Transport> t;
+  const station::VehicleStart start{.seed = a.seed, .depth_m = a.depth};
   if (a.sim) {
     station::SimTransportOptions o;
     o.params = params;
-    o.seed = a.seed;
-    o.start_depth_m = a.depth;
+    o.start = start;
     t = std::make_unique<station::SimTransport>(o);
   } else if (a.fil) {
     station::FilTransportOptions o;
     o.elf = a.elf;
     o.params = params;
-    o.seed = a.seed;
-    o.start_depth_m = a.depth;
+    o.start = start;
     try {
       t = std::make_unique<station::FilTransport>(o);
     } catch (const std::runtime_error& e) {

@@ -25,14 +25,14 @@ fil::RigOptions rig_options(const FilTransportOptions& opt) {
   o.elf = opt.elf.empty() ? fil::default_firmware_elf() : opt.elf;
   if (o.elf.empty()) throw std::runtime_error("--fil: this build has no firmware; name the firmware ELF");
   if (!std::filesystem::exists(o.elf)) throw std::runtime_error(o.elf + ": no such file (build the firmware target)");
-  o.seed = opt.seed;
+  o.seed = opt.start.seed;
   o.params = opt.params;
   return o;
 }
 }  // namespace
 
 FilTransport::FilTransport(const FilTransportOptions& opt) : impl_(std::make_unique<Impl>(rig_options(opt))) {
-  impl_->rig.settle(opt.start_depth_m, opt.start_yaw_rad);
+  impl_->rig.settle(opt.start.depth_m, opt.start.yaw_rad);
 }
 
 FilTransport::~FilTransport() = default;

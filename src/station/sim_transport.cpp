@@ -22,7 +22,10 @@ constexpr std::int32_t water_temp_centi_c = 1500;
 
 struct SimTransport::Impl {
   explicit Impl(const SimTransportOptions& o)
-      : opt(o), sim(o.params, o.seed), water(o.water, o.seed), turbidity(o.turbidity_sensor, o.seed + 0x7475726262ull) {}
+      : opt(o),
+        sim(o.params, o.start.seed),
+        water(o.water, o.start.seed),
+        turbidity(o.turbidity_sensor, o.start.seed + 0x7475726262ull) {}
 
   SimTransportOptions opt;
   vehicle::Simulator sim;
@@ -60,7 +63,7 @@ thread_local SimTransport::Impl* SimTransport::Impl::current = nullptr;
 
 SimTransport::SimTransport(const SimTransportOptions& opt) : impl_(std::make_unique<Impl>(opt)) {
   Impl::current = impl_.get();
-  impl_->sim.settle(opt.start_depth_m, opt.start_yaw_rad);
+  impl_->sim.settle(opt.start.depth_m, opt.start.yaw_rad);
   const vehicle::State& x = impl_->sim.state();
   impl_->turbidity.settle(impl_->water.ntu(x.north, x.east, x.z));
   impl_->fw.begin(&Impl::write, fw::reset_power);
@@ -97,7 +100,7 @@ std::vector<std::uint8_t> SimTransport::advance(double dt_s) {
 double SimTransport::now_s() const { return impl_->now_ms * 1e-3; }
 
 std::string SimTransport::describe() const {
-  return fmt::format("native simulator (firmware logic on the host, seed {})", impl_->opt.seed);
+  return fmt::format("native simulator (firmware logic on the host, seed {})", impl_->opt.start.seed);
 }
 
 std::optional<vehicle::Truth> SimTransport::truth() const { return impl_->sim.truth(); }

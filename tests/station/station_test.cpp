@@ -168,7 +168,7 @@ seed = 7
 action = "disarm"
 )"));
   SimTransportOptions o;
-  o.start_depth_m = 1.0;
+  o.start.depth_m = 1.0;
   SimTransport t(o);
   Station st(t);
   TelemetryLog log(dir + "/log", true);

@@ -10,6 +10,7 @@
 
 #include "microrov/fil/cycle_probe.hpp"
 #include "microrov/station/transport.hpp"
+#include "microrov/station/vehicle_start.hpp"
 #include "microrov/vehicle/params.hpp"
 
 namespace microrov::station {
@@ -17,9 +18,7 @@ namespace microrov::station {
 struct FilTransportOptions {
   std::string elf;  // empty: the firmware this build produced
   std::optional<vehicle::VehicleParams> params;  // default: the built-in vehicle
-  std::uint64_t seed = 1;
-  double start_depth_m = 0.5;
-  double start_yaw_rad = 0.0;
+  VehicleStart start;
 };
 
 class FilTransport final : public Transport {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "microrov/station/transport.hpp"
+#include "microrov/station/vehicle_start.hpp"
 #include "microrov/vehicle/config.hpp"
 #include "microrov/vehicle/params.hpp"
 #include "microrov/vehicle/turbidity.hpp"
@@ -17,9 +18,7 @@ namespace microrov::station {
 
 struct SimTransportOptions {
   vehicle::VehicleParams params = vehicle::default_params();
-  std::uint64_t seed = 1;
-  double start_depth_m = 0.5;  // where the vehicle floats still when the link opens
-  double start_yaw_rad = 0.0;
+  VehicleStart start;
   vehicle::TurbidityFieldParams water;  // sampled by the turbidity sensor at the true position
   vehicle::TurbiditySensorParams turbidity_sensor;
 };
