@@ -17,6 +17,7 @@ struct FilTransport::Impl {
   fil::Rig rig;
   std::string elf;
   double wall_s = 0.0;  // spent stepping, for the speed report
+  bool held = false;
 };
 
 namespace {
@@ -27,6 +28,7 @@ fil::RigOptions rig_options(const FilTransportOptions& opt) {
   if (!std::filesystem::exists(o.elf)) throw std::runtime_error(o.elf + ": no such file (build the firmware target)");
   o.seed = opt.start.seed;
   o.params = opt.params;
+  o.eeprom = opt.eeprom;
   return o;
 }
 }  // namespace
@@ -44,7 +46,10 @@ std::vector<std::uint8_t> FilTransport::advance(double dt_s) {
   const auto wall0 = std::chrono::steady_clock::now();
   const double h = impl_->rig.physics_step_s();
   const auto steps = static_cast<long long>(std::llround(dt_s / h));
-  for (long long k = 0; k < steps; ++k) impl_->rig.step();
+  for (long long k = 0; k < steps; ++k) {
+    if (impl_->held) impl_->rig.hold();
+    else impl_->rig.step();
+  }
   impl_->wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return impl_->rig.uart().receive();
 }
@@ -63,6 +68,20 @@ std::optional<double> FilTransport::true_turbidity_ntu() const {
 void FilTransport::force_turbidity_volts(std::optional<double> v) { impl_->rig.force_turbidity_volts(v); }
 
 fil::CycleStats FilTransport::control_step_cycles() const { return impl_->rig.cycles().stats(); }
+
+void FilTransport::clear_control_step_cycles() { impl_->rig.cycles().clear(); }
+
+void FilTransport::hold(bool on) { impl_->held = on; }
+
+vehicle::Commands FilTransport::settle(double depth_m, std::optional<double> yaw_rad) {
+  return impl_->rig.settle(depth_m, yaw_rad);
+}
+
+vehicle::Measurement FilTransport::measurement() { return impl_->rig.simulator().measure(); }
+
+vehicle::Commands FilTransport::thruster_commands() const { return impl_->rig.outputs().commands(); }
+
+std::vector<std::uint8_t> FilTransport::eeprom() const { return impl_->rig.emulator().eeprom(); }
 
 int FilTransport::resets() const { return impl_->rig.emulator().resets(); }
 

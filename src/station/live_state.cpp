@@ -154,11 +154,11 @@ nlohmann::json LiveState::queue_command(const nlohmann::json& c) {
 std::string apply_command(Station& st, const nlohmann::json& c) {
   const std::string a = c.at("action");
   if (a == "arm" || a == "disarm") {
-    st.command(link::mav_cmd_component_arm_disarm, a == "arm" ? 1.0f : 0.0f);
+    st.request_arm(a == "arm");
   } else if (a == "mode") {
     const link::Mode m = modes().at(c.at("mode").get<std::string>());
-    if (m == link::Mode::disarmed) st.command(link::mav_cmd_component_arm_disarm, 0.0f);
-    else st.command(link::mav_cmd_do_set_mode, 1.0f, static_cast<float>(m));
+    if (m == link::Mode::disarmed) st.request_arm(false);
+    else st.request_mode(m);
   } else if (a == "setpoint") {
     const float d = is_number(c, "depth") ? c["depth"].get<float>() : std::nanf("");
     const float y = is_number(c, "yaw") ? c["yaw"].get<float>() : std::nanf("");

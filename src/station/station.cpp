@@ -51,15 +51,17 @@ void Station::send_raw(const std::uint8_t* data, std::size_t n) {
   if (log_) log_->raw(data, n);
 }
 
+void Station::heartbeat() {
+  link::Heartbeat h;
+  h.type = mav_type_gcs;
+  h.autopilot = mav_autopilot_invalid;
+  h.system_status = link::mav_state_active;
+  send(h);
+  next_heartbeat_ = now() + opt_.heartbeat_period_s;
+}
+
 void Station::step() {
-  if (now() >= next_heartbeat_ && now() >= silent_until_) {
-    link::Heartbeat h;
-    h.type = mav_type_gcs;
-    h.autopilot = mav_autopilot_invalid;
-    h.system_status = link::mav_state_active;
-    send(h);
-    next_heartbeat_ = now() + opt_.heartbeat_period_s;
-  }
+  if (now() >= next_heartbeat_ && now() >= silent_until_) heartbeat();
   const std::vector<std::uint8_t> bytes = t_.advance(opt_.step_s);
   if (!bytes.empty()) {
     decoder_.push(bytes.data(), bytes.size(), [this](const link::Frame& f) { on_frame(f); });
@@ -104,6 +106,7 @@ void Station::on_frame(const link::Frame& f) {
   link::Statustext st;
   if (link::decode(f, hb)) {
     v_.heartbeat = hb;
+    ++v_.heartbeats;
     last_vehicle_heartbeat_ = now();
   } else if (link::decode(f, att)) {
     v_.attitude = att;
@@ -125,6 +128,7 @@ void Station::on_frame(const link::Frame& f) {
   } else if (link::decode(f, ack)) {
     note_reply("cmd " + std::to_string(ack.command));
     last_ack_[ack.command] = ack.result;
+    v_.ack = ack;
   } else if (link::decode(f, st)) {
     const std::string text = text_of(st.text);
     v_.statustext.push_back(text);

@@ -42,11 +42,12 @@ class Rig {
   explicit Rig(const RigOptions& opt);
 
   // Puts the vehicle at rest (vehicle::Simulator::settle) and the turbidity sensor settled in
-  // the water there, without touching the MCU.
-  void settle(double depth_m, std::optional<double> yaw_rad) {
-    sim_.settle(depth_m, yaw_rad);
+  // the water there, without touching the MCU; returns the commands that hold it there.
+  vehicle::Commands settle(double depth_m, std::optional<double> yaw_rad) {
+    const vehicle::Commands trim = sim_.settle(depth_m, yaw_rad);
     const vehicle::State& x = sim_.state();
     turbidity_.settle(water_.ntu(x.north, x.east, x.z));
+    return trim;
   }
 
   void step();                   // one physics step

@@ -19,6 +19,7 @@ struct FilTransportOptions {
   std::string elf;  // empty: the firmware this build produced
   std::optional<vehicle::VehicleParams> params;  // default: the built-in vehicle
   VehicleStart start;
+  std::vector<std::uint8_t> eeprom;  // written before boot when not empty
 };
 
 class FilTransport final : public Transport {
@@ -39,6 +40,18 @@ class FilTransport final : public Transport {
   int resets() const;
   double emulated_s_per_wall_s() const;
   fil::CycleStats control_step_cycles() const;  // the firmware's control step (GPIOR0 probe)
+  void clear_control_step_cycles();
+
+  // The rig, for the FIL scenarios and the firmware's tests.
+  // While held, advance runs the MCU with the vehicle held still (fil::Rig::hold): the boot and
+  // the link set-up before an experiment.
+  void hold(bool on);
+  // Puts the vehicle at rest at this depth (and heading), its clock at 0 (fil::Rig::settle);
+  // returns the commands that hold it there.
+  vehicle::Commands settle(double depth_m, std::optional<double> yaw_rad);
+  vehicle::Measurement measurement();           // the sensors' latest samples, as the chips serve them
+  vehicle::Commands thruster_commands() const;  // decoded from the PWM and direction pins now
+  std::vector<std::uint8_t> eeprom() const;     // as the firmware left it
 
  private:
   struct Impl;

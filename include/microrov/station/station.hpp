@@ -44,12 +44,14 @@ struct PlanarTrack {
 // The vehicle as its telemetry describes it: the latest of each message.
 struct VehicleState {
   std::optional<link::Heartbeat> heartbeat;
+  std::uint64_t heartbeats = 0;         // HEARTBEATs received
   std::optional<link::Attitude> attitude;
   std::optional<link::LocalPositionNed> position;
   std::optional<link::ServoOutputRaw> servo;
   std::map<std::string, float> named;   // NAMED_VALUE_FLOAT by name
   std::map<std::string, float> params;  // PARAM_VALUE by id
   std::uint16_t param_count = 0;        // as the vehicle reports it
+  std::optional<link::CommandAck> ack;  // the latest COMMAND_ACK
   std::vector<std::string> statustext;
   // Updated with each LOCAL_POSITION_NED: the turbidity that came since the previous one (none
   // when the vehicle sent none: a rail, a sensor not fitted), and the dead-reckoned track (once
@@ -87,7 +89,11 @@ class Station {
   double now() const { return t_.now_s(); }
 
   // ---- commands (sent now; the confirming helpers wait for the vehicle's answer) ----
+  // The GCS HEARTBEAT, now; step() sends the next one heartbeat_period_s after the last.
+  void heartbeat();
   void command(std::uint16_t cmd, float p1 = 0, float p2 = 0, float p3 = 0, float p4 = 0);
+  void request_arm(bool on) { command(link::mav_cmd_component_arm_disarm, on ? 1.0f : 0.0f); }
+  void request_mode(link::Mode m) { command(link::mav_cmd_do_set_mode, 1.0f, static_cast<float>(m)); }
   void setpoint(float depth_m, float yaw_rad);
   // MANUAL_CONTROL: x forward (surge), r clockwise, +-1000; z 0..1000 with 500 neutral, up
   // positive. In the hold modes the vehicle closes heave and yaw itself and uses only x.
