@@ -7,7 +7,8 @@
 #include <memory>
 
 #include "cli_support.hpp"
-#include "microrov/fil/scenario.hpp"
+#include "microrov/fil/emulator.hpp"
+#include "microrov/station/fil_scenario.hpp"
 #include "microrov/vehicle/config.hpp"
 
 namespace microrov::cli {
@@ -29,7 +30,7 @@ void run(const FilArgs& a) {
   if (a.out.empty()) throw InputError("--out: an output CSV path is required");
   if (a.duration < 0.0) throw InputError("--duration: must be >= 0 seconds");
   if (a.scenario != "1" && a.scenario != "2") throw InputError("--scenario: '" + a.scenario + "' is not one of 1, 2");
-  fil::FilScenarioOptions o;
+  station::FilScenarioOptions o;
   o.scenario = a.scenario == "1" ? 1 : 2;
   o.elf = a.elf.empty() ? fil::default_firmware_elf() : a.elf;
   if (o.elf.empty()) throw InputError("--elf: this build has no firmware; name the firmware ELF");
@@ -39,7 +40,7 @@ void run(const FilArgs& a) {
   o.heave_to_yaw_ff = a.ff;
   o.duration_s = a.duration;
   o.seed = a.seed;
-  fil::FilScenarioResult r = fil::run_fil_scenario(o);
+  station::FilScenarioResult r = station::run_fil_scenario(o);
   const double speed = r.wall_s > 0.0 ? r.emulated_s / r.wall_s : 0.0;
   r.record.metadata()["parameters"] = vehicle::flatten(vehicle::default_params());
   r.record.metadata()["generator"] = "microrov fil 0.1.0";

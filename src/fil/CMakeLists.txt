@@ -18,12 +18,10 @@ add_library(microrov_fil
   analog_input.cpp
   cycle_probe.cpp
   emulator.cpp
-  ground_station.cpp
   i2c_slave.cpp
   mpu6050.cpp
   ms5837.cpp
   rig.cpp
-  scenario.cpp
   thruster_outputs.cpp
   twi_bus.cpp
   uart_bridge.cpp)

@@ -167,4 +167,6 @@ std::vector<std::uint8_t> Emulator::eeprom() const {
   return out;
 }
 
+std::string default_firmware_elf() { return MICROROV_DEFAULT_FIRMWARE_ELF; }
+
 }  // namespace microrov::fil

@@ -1,7 +1,8 @@
 # The ground station: transports (serial port, the emulated firmware, the native simulator
-# speaking MAVLink), the link, logs and missions.
+# speaking MAVLink), the link, logs and missions, and the FIL scenarios flown through it.
 add_library(microrov_station
   dead_reckoning.cpp
+  fil_scenario.cpp
   fil_transport.cpp
   live_state.cpp
   mission.cpp

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "microrov/fil/emulator.hpp"
 #include "microrov/fil/rig.hpp"
-#include "microrov/fil/scenario.hpp"
 
 namespace microrov::station {
 

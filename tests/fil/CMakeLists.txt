@@ -39,16 +39,27 @@ target_compile_definitions(fil_tests PRIVATE MICROROV_FIL_PROBE_DIR="${CMAKE_CUR
                                              MICROROV_FIL_FIRMWARE_ELF="${MICROROV_FIL_ELF}"
                                              MICROROV_CLI="$<TARGET_FILE:microrov>")
 add_dependencies(fil_tests fil_probes microrov)
-# End-to-end tests with the vehicle's firmware, when this build produces it.
+
+# The rig flown by the ground station (station::Station over station::FilTransport, a layer
+# above fil): its decoding through the emulated UART and, when this build produces the
+# firmware, the end-to-end tests with it (the scenarios, failsafes and telemetry).
+add_executable(fil_station_tests ground_station_test.cpp)
+target_link_libraries(fil_station_tests PRIVATE microrov::station microrov::fil microrov::vehicle GTest::gtest_main)
+target_compile_definitions(fil_station_tests PRIVATE MICROROV_FIL_PROBE_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+                                                     MICROROV_FIL_FIRMWARE_ELF="${MICROROV_FIL_ELF}")
+add_dependencies(fil_station_tests fil_probes)
 if(TARGET firmware)
-  target_sources(fil_tests PRIVATE firmware_test.cpp)
   target_compile_definitions(fil_tests PRIVATE MICROROV_FIL_HAVE_FIRMWARE=1)
   add_dependencies(fil_tests firmware)
+  target_sources(fil_station_tests PRIVATE firmware_test.cpp)
+  add_dependencies(fil_station_tests firmware)
 endif()
-microrov_warnings(fil_tests)
-# Under LeakSanitizer: simavr keeps its symbol table and IRQ names until exit.
-gtest_discover_tests(fil_tests TEST_PREFIX fil. DISCOVERY_TIMEOUT 120
-                     PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+foreach(t fil_tests fil_station_tests)
+  microrov_warnings(${t})
+  # Under LeakSanitizer: simavr keeps its symbol table and IRQ names until exit.
+  gtest_discover_tests(${t} TEST_PREFIX fil. DISCOVERY_TIMEOUT 120
+                       PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+endforeach()
 
 # The firmware's budget (flash, RAM, worst control step): bench/firmware_budget.sh, run by the
 # firmware.BudgetWithCycles test (firmware/CMakeLists.txt).

@@ -1,9 +1,13 @@
-// Shared pieces of the FIL tests: the probe firmwares' paths and running until a condition.
+// Shared pieces of the FIL tests: the probe firmwares' paths, running until a condition and
+// MAVLink frames appended to a byte stream.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "microrov/fil/emulator.hpp"
+#include "microrov/link/link.hpp"
 
 namespace microrov::fil::test {
 
@@ -18,6 +22,13 @@ bool run_until(Emulator& emu, double timeout_s, Done done) {
     emu.run_for(cycles_per_ms / 10);
   }
   return done();
+}
+
+template <typename Msg>
+void append(std::vector<std::uint8_t>& out, link::Sender& s, const Msg& m) {
+  std::uint8_t buf[link::frame_capacity<Msg>()];
+  const std::uint16_t n = s.encode(buf, m);
+  for (std::size_t i = 0; i < n && i < sizeof buf; ++i) out.push_back(buf[i]);
 }
 
 }  // namespace microrov::fil::test

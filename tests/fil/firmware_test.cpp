@@ -11,15 +11,18 @@
 
 #include "fil_test_support.hpp"
 #include "microrov/control/specs.hpp"
-#include "microrov/fil/ground_station.hpp"
-#include "microrov/fil/rig.hpp"
-#include "microrov/fil/scenario.hpp"
+#include "microrov/station/fil_scenario.hpp"
+#include "microrov/station/fil_transport.hpp"
+#include "microrov/station/station.hpp"
 #include "microrov/vehicle/config.hpp"
 #include "microrov/vehicle/scenario.hpp"
 #include "microrov/vehicle/simulator.hpp"
 
 namespace microrov::fil {
 namespace {
+
+using station::FilScenarioOptions;
+using station::FilScenarioResult;
 
 const std::string firmware = MICROROV_FIL_FIRMWARE_ELF;
 constexpr double duration_s = 60.0;
@@ -79,7 +82,7 @@ Pair fly(int scenario) {
   o.heave_to_yaw_ff = tuned_ff;
   o.duration_s = duration_s;
   o.seed = 3;
-  p.fil = run_fil_scenario(o);
+  p.fil = station::run_fil_scenario(o);
   vehicle::ClosedLoopOptions n = vehicle::default_scenario(scenario);
   n.heave = o.heave;
   n.yaw = o.yaw;
@@ -157,71 +160,70 @@ TEST(FirmwareInTheLoop, ScenarioTwoAgreesWithTheNativeLoop) {
   EXPECT_EQ(p.fil.resets, 0);
 }
 
-// A booted vehicle with the station's link up, for the failsafe tests.
+// A booted vehicle with the station's link up (heartbeats at 1 Hz), held still at 1 m, for the
+// failsafe tests. The station is served every physics step.
 struct Session {
-  explicit Session(const std::vector<std::uint8_t>& eeprom = {}) : rig(options(eeprom)), gs(rig.uart()) {
-    rig.settle(1.0, 0.0);
+  explicit Session(const std::vector<std::uint8_t>& eeprom = {}) : fil(options(eeprom)), gs(fil, station_options()) {
+    fil.hold(true);
     run(1.0);
   }
-  static RigOptions options(const std::vector<std::uint8_t>& eeprom) {
-    RigOptions o;
+  static station::FilTransportOptions options(const std::vector<std::uint8_t>& eeprom) {
+    station::FilTransportOptions o;
     o.elf = firmware;
     o.eeprom = eeprom;
+    o.start.depth_m = 1.0;
     return o;
   }
-  // Emulated seconds with the vehicle held still, heartbeats at 1 Hz while `beat`.
-  void run(double s, bool beat = true) {
-    const double end = rig.emulator().seconds() + s;
-    while (rig.emulator().seconds() < end) {
-      if (beat && rig.emulator().seconds() >= next_hb) {
-        gs.heartbeat();
-        next_hb = rig.emulator().seconds() + 1.0;
-      }
-      rig.hold();
-      gs.poll();
-    }
+  static station::StationOptions station_options() {
+    station::StationOptions o;
+    o.step_s = vehicle::default_params().internal_step_s;
+    return o;
   }
+  // Emulated seconds with the vehicle held still.
+  void run(double s) { gs.run_for(s); }
   // Sends PARAM_SET and returns the value the vehicle answers with (NaN: no answer).
   float set(const std::string& id, float v) {
-    gs.view().params.erase(id);
+    vehicle().params.erase(id);
     gs.param_set(id, v);
     run(0.3);
-    const auto it = gs.view().params.find(id);
-    return it == gs.view().params.end() ? std::nanf("") : it->second;
+    const auto it = vehicle().params.find(id);
+    return it == vehicle().params.end() ? std::nanf("") : it->second;
   }
   // The "flags" NAMED_VALUE_FLOAT (waits up to 3 s for the next one).
   bool flag(unsigned bit) {
-    gs.view().named.erase("flags");
-    for (int i = 0; i < 30 && !gs.view().named.count("flags"); ++i) run(0.1);
-    const auto it = gs.view().named.find("flags");
-    return it != gs.view().named.end() && (static_cast<unsigned>(it->second) & bit) != 0;
+    vehicle().named.erase("flags");
+    for (int i = 0; i < 30 && !vehicle().named.count("flags"); ++i) run(0.1);
+    const auto it = vehicle().named.find("flags");
+    return it != vehicle().named.end() && (static_cast<unsigned>(it->second) & bit) != 0;
   }
   bool said(const std::string& text) const {
-    for (const std::string& t : gs.view().statustext)
+    for (const std::string& t : gs.vehicle().statustext)
       if (t.find(text) != std::string::npos) return true;
     return false;
   }
-  Rig rig;
-  GroundStation gs;
-  double next_hb = 0.0;
+  station::VehicleState& vehicle() { return gs.vehicle(); }
+  double now() const { return gs.now(); }
+  station::FilTransport fil;
+  station::Station gs;
 };
 
 bool neutral(const vehicle::Commands& c) { return c.vertical == 0.0 && c.left == 0.0 && c.right == 0.0; }
 
 TEST(FirmwareFailsafes, HeartbeatsStopThrustersNeutralSoonAfterTheLinkTimeout) {
   Session s;
-  s.gs.arm(true);
-  s.gs.set_mode(link::Mode::manual);
-  s.gs.manual(300, 200);  // down and a yaw differential
+  s.gs.request_arm(true);
+  s.gs.request_mode(link::Mode::manual);
+  s.gs.manual_control(0, 300, 200);  // down and a yaw differential
   s.run(1.5);
-  ASSERT_FALSE(neutral(s.rig.commands())) << "the sticks should drive the thrusters";
-  // The last heartbeat: from here the link watchdog runs.
+  ASSERT_FALSE(neutral(s.fil.thruster_commands())) << "the sticks should drive the thrusters";
+  // The last heartbeat: from here the link watchdog runs, the station silent.
   s.gs.heartbeat();
-  const double last = s.rig.emulator().seconds();
+  const double last = s.now();
+  s.gs.go_silent(5.0);
   double neutral_at = -1.0;
-  while (s.rig.emulator().seconds() < last + 5.0) {
-    s.run(0.01, false);
-    if (neutral_at < 0.0 && neutral(s.rig.commands())) neutral_at = s.rig.emulator().seconds() - last;
+  while (s.now() < last + 5.0) {
+    s.run(0.01);
+    if (neutral_at < 0.0 && neutral(s.fil.thruster_commands())) neutral_at = s.now() - last;
   }
   std::printf("thrusters neutral %.3f s after the last heartbeat\n", neutral_at);
   ASSERT_GE(neutral_at, 0.0) << "thrusters still driven 5 s after the heartbeats stopped";
@@ -231,7 +233,7 @@ TEST(FirmwareFailsafes, HeartbeatsStopThrustersNeutralSoonAfterTheLinkTimeout) {
   EXPECT_LE(neutral_at - heartbeat_period_s, 1.0);
   EXPECT_GE(neutral_at, link_timeout_s - 0.01) << "the failsafe should not trip while heartbeats are due";
   link::Mode m;
-  ASSERT_TRUE(s.gs.view().heartbeat && s.gs.view().heartbeat->mode(m));
+  ASSERT_TRUE(s.vehicle().heartbeat && s.vehicle().heartbeat->mode(m));
   EXPECT_EQ(m, link::Mode::disarmed);
   EXPECT_TRUE(s.said("link lost"));
 }
@@ -243,7 +245,7 @@ TEST(FirmwareFailsafes, CorruptedEepromBootsWithDefaultsAndSaysSo) {
     Session s;
     ASSERT_FLOAT_EQ(s.set("HV_KP", 450.0f), 450.0f);
     s.run(0.5);  // the EEPROM is written a byte per pass
-    saved = s.rig.emulator().eeprom();
+    saved = s.fil.eeprom();
   }
   {
     Session s(saved);
@@ -265,7 +267,7 @@ TEST(FirmwareFailsafes, CorruptedEepromBootsWithDefaultsAndSaysSo) {
     EXPECT_TRUE(s.flag(1u << 0)) << "the defaults flag";
     // HV_KP back at its default: a rejected (out of range) set answers with the value kept.
     EXPECT_FLOAT_EQ(s.set("HV_KP", -1.0f), 400.0f);
-    EXPECT_EQ(s.rig.emulator().resets(), 0);
+    EXPECT_EQ(s.fil.resets(), 0);
   }
 }
 
@@ -290,64 +292,64 @@ TEST(FirmwareFailsafes, RandomBytesOnTheUartNeitherResetNorBreakTheLink) {
     for (std::uint8_t& b : noise) b = static_cast<std::uint8_t>(rng());
     if (burst % 2 == 1)
       for (std::size_t i = 0; i < noise.size(); i += 37) noise[i] = link::stx;  // many false starts
-    s.gs.raw(noise);
+    s.gs.send_raw(noise.data(), noise.size());
     s.run(0.2);
   }
   s.run(0.5);
-  EXPECT_EQ(s.rig.emulator().resets(), 0);
+  EXPECT_EQ(s.fil.resets(), 0);
   EXPECT_FALSE(s.said("reset: watchdog"));
-  const std::uint64_t beats = s.gs.view().heartbeats;
+  const std::uint64_t beats = s.vehicle().heartbeats;
   EXPECT_FLOAT_EQ(s.set("HV_KP", 410.0f), 410.0f) << "the link works again";
-  s.gs.arm(true);
+  s.gs.request_arm(true);
   s.run(1.5);
-  EXPECT_GT(s.gs.view().heartbeats, beats);
-  ASSERT_TRUE(s.gs.view().heartbeat.has_value());
-  EXPECT_TRUE(s.gs.view().heartbeat->armed());
+  EXPECT_GT(s.vehicle().heartbeats, beats);
+  ASSERT_TRUE(s.vehicle().heartbeat.has_value());
+  EXPECT_TRUE(s.vehicle().heartbeat->armed());
 }
 
 TEST(FirmwareFailsafes, StalledLoopIsResetByTheWatchdogWhichBootsDisarmedAndSaysWhy) {
   Session s;
   // Armed, a reboot is refused; disarmed, it stalls the main loop (MAV_CMD_PREFLIGHT_REBOOT_-
   // SHUTDOWN is a stall on this vehicle) and the watchdog must reset it.
-  s.gs.arm(true);
+  s.gs.request_arm(true);
   s.run(0.3);
   s.gs.command(link::mav_cmd_preflight_reboot_shutdown, 1.0f);
   s.run(0.5);
-  ASSERT_FALSE(s.gs.view().acks.empty());
-  EXPECT_EQ(s.gs.view().acks.back().result, link::mav_result_temporarily_rejected);
-  EXPECT_EQ(s.rig.emulator().resets(), 0);
-  s.gs.arm(false);
+  ASSERT_TRUE(s.vehicle().ack.has_value());
+  EXPECT_EQ(s.vehicle().ack->result, link::mav_result_temporarily_rejected);
+  EXPECT_EQ(s.fil.resets(), 0);
+  s.gs.request_arm(false);
   s.run(0.3);
-  const double asked = s.rig.emulator().seconds();
+  const double asked = s.now();
   s.gs.command(link::mav_cmd_preflight_reboot_shutdown, 1.0f);
-  while (s.rig.emulator().resets() == 0 && s.rig.emulator().seconds() < asked + 1.0) s.run(0.005);
-  ASSERT_EQ(s.rig.emulator().resets(), 1) << "no watchdog reset within 1 s of the stall";
-  const double reset_after = s.rig.emulator().seconds() - asked;
+  while (s.fil.resets() == 0 && s.now() < asked + 1.0) s.run(0.005);
+  ASSERT_EQ(s.fil.resets(), 1) << "no watchdog reset within 1 s of the stall";
+  const double reset_after = s.now() - asked;
   std::printf("watchdog reset %.3f s after the reboot command\n", reset_after);
   EXPECT_GE(reset_after, 0.10);  // WDTO_120MS, less the oscillator's spread
   EXPECT_LE(reset_after, 0.20);
-  EXPECT_EQ(s.gs.view().acks.back().result, link::mav_result_accepted) << "the reply left before the stall";
+  EXPECT_EQ(s.vehicle().ack->result, link::mav_result_accepted) << "the reply left before the stall";
   s.run(2.0);
   EXPECT_TRUE(s.said("reset: watchdog"));
   EXPECT_TRUE(s.flag(1u << 5)) << "the watchdog-reset flag";
-  ASSERT_TRUE(s.gs.view().heartbeat.has_value());
-  EXPECT_FALSE(s.gs.view().heartbeat->armed()) << "a reset vehicle starts disarmed";
+  ASSERT_TRUE(s.vehicle().heartbeat.has_value());
+  EXPECT_FALSE(s.vehicle().heartbeat->armed()) << "a reset vehicle starts disarmed";
   EXPECT_FLOAT_EQ(s.set("HV_KP", 405.0f), 405.0f) << "and talks again";
 }
 
 TEST(FirmwareTelemetry, ParamRequestReadAndServoOutputsMatchTheThrusterPins) {
   Session s;
-  s.gs.view().params.clear();
+  s.vehicle().params.clear();
   s.gs.param_request("YAW_KP");
   s.run(0.3);
-  ASSERT_EQ(s.gs.view().params.count("YAW_KP"), 1u);
-  EXPECT_FLOAT_EQ(s.gs.view().params.at("YAW_KP"), 270.0f);
-  s.gs.arm(true);
-  s.gs.manual(300, 200);  // down and a yaw differential
+  ASSERT_EQ(s.vehicle().params.count("YAW_KP"), 1u);
+  EXPECT_FLOAT_EQ(s.vehicle().params.at("YAW_KP"), 270.0f);
+  s.gs.request_arm(true);
+  s.gs.manual_control(0, 300, 200);  // down and a yaw differential
   s.run(1.0);
-  ASSERT_TRUE(s.gs.view().servo.has_value());
-  const link::ServoOutputRaw& o = *s.gs.view().servo;
-  const vehicle::Commands& pins = s.rig.commands();  // decoded from the PWM and direction pins
+  ASSERT_TRUE(s.vehicle().servo.has_value());
+  const link::ServoOutputRaw& o = *s.vehicle().servo;
+  const vehicle::Commands pins = s.fil.thruster_commands();  // decoded from the PWM and direction pins
   // 1500 + the command, against the pins' 8-bit duty (500/255 and 300/255 units per count).
   EXPECT_NEAR(o.servo_raw[0] - 1500.0, pins.vertical, 2.0);
   EXPECT_NEAR(o.servo_raw[1] - 1500.0, pins.left, 1.2);
@@ -366,23 +368,23 @@ TEST(FirmwareInTheLoop, PrbsExperimentPlaysOnTheVerticalThrusterAndEnds) {
                               {"EXP_STEP_S", 0.2f}, {"EXP_DUR_S", 6.0f}, {"EXP_SEED", 77.0f}}) {
     ASSERT_FLOAT_EQ(s.set(id, v), v) << id;
   }
-  s.gs.arm(true);
+  s.gs.request_arm(true);
   s.run(0.3);
-  s.rig.cycles().clear();
-  s.gs.set_mode(link::Mode::experiment);
+  s.fil.clear_control_step_cycles();
+  s.gs.request_mode(link::Mode::experiment);
   int up = 0, down = 0, other = 0;
-  const double start = s.rig.emulator().seconds();
-  while (s.rig.emulator().seconds() < start + 5.5) {
+  const double start = s.now();
+  while (s.now() < start + 5.5) {
     s.run(0.05);
-    if (s.rig.emulator().seconds() < start + 0.3) continue;  // the mode change reaches the vehicle
-    const vehicle::Commands& c = s.rig.commands();
+    if (s.now() < start + 0.3) continue;  // the mode change reaches the vehicle
+    const vehicle::Commands c = s.fil.thruster_commands();
     if (std::abs(c.vertical - 120.0) < 2.0) ++up;
     else if (std::abs(c.vertical + 120.0) < 2.0) ++down;
     else ++other;
     EXPECT_EQ(c.left, 0.0);
     EXPECT_EQ(c.right, 0.0);
   }
-  const CycleStats cycles = s.rig.cycles().stats();
+  const CycleStats cycles = s.fil.control_step_cycles();
   std::printf("experiment: %d up, %d down, %d other; control step max %llu mean %.0f cycles\n", up, down, other,
               static_cast<unsigned long long>(cycles.max), cycles.mean);
   EXPECT_EQ(other, 0);
@@ -392,9 +394,9 @@ TEST(FirmwareInTheLoop, PrbsExperimentPlaysOnTheVerticalThrusterAndEnds) {
   s.run(1.5);
   EXPECT_TRUE(s.said("experiment done"));
   link::Mode m;
-  ASSERT_TRUE(s.gs.view().heartbeat && s.gs.view().heartbeat->mode(m));
+  ASSERT_TRUE(s.vehicle().heartbeat && s.vehicle().heartbeat->mode(m));
   EXPECT_EQ(m, link::Mode::manual);
-  EXPECT_TRUE(s.gs.view().heartbeat->armed());
+  EXPECT_TRUE(s.vehicle().heartbeat->armed());
 }
 
 // The turbidity sensor on ADC0, fed from the field at the vehicle's position: the firmware's
@@ -402,26 +404,25 @@ TEST(FirmwareInTheLoop, PrbsExperimentPlaysOnTheVerticalThrusterAndEnds) {
 // rail is flagged and its number withheld.
 TEST(FirmwareTelemetry, TurbidityFromTheFieldAndARailIsFlagged) {
   Session s;
-  s.rig.settle(1.0, 0.0);
+  s.fil.settle(1.0, 0.0);
   s.run(3.0);  // the sensor's lag and a few oversampling windows
-  const vehicle::State& x = s.rig.simulator().state();
-  const double truth = s.rig.water().ntu(x.north, x.east, x.z);
-  ASSERT_EQ(s.gs.view().named.count("turb"), 1u) << "no turbidity in the telemetry";
-  const double reported = s.gs.view().named.at("turb");
-  std::printf("turbidity at %.2f m: field %.2f NTU, firmware %.2f NTU\n", x.z, truth, reported);
+  const double truth = *s.fil.true_turbidity_ntu();
+  ASSERT_EQ(s.vehicle().named.count("turb"), 1u) << "no turbidity in the telemetry";
+  const double reported = s.vehicle().named.at("turb");
+  std::printf("turbidity at %.2f m: field %.2f NTU, firmware %.2f NTU\n", s.fil.truth()->depth_m, truth, reported);
   // 16 readings of 4 mV noise: 1 mV; a count is 4.9 mV = 0.12 NTU at 25 NTU/V.
   EXPECT_NEAR(reported, truth, 0.3);
   EXPECT_FALSE(s.flag(1u << 10));
-  s.rig.force_turbidity_volts(5.0);  // stuck at the supply rail
+  s.fil.force_turbidity_volts(5.0);  // stuck at the supply rail
   s.run(1.0);
-  s.gs.view().named.erase("turb");
+  s.vehicle().named.erase("turb");
   EXPECT_TRUE(s.flag(1u << 10)) << "the turbidity-rail flag";
   s.run(1.0);
-  EXPECT_EQ(s.gs.view().named.count("turb"), 0u) << "a number from a sensor at its rail";
-  s.rig.force_turbidity_volts(std::nullopt);
+  EXPECT_EQ(s.vehicle().named.count("turb"), 0u) << "a number from a sensor at its rail";
+  s.fil.force_turbidity_volts(std::nullopt);
   s.run(2.0);
   EXPECT_FALSE(s.flag(1u << 10));
-  EXPECT_EQ(s.gs.view().named.count("turb"), 1u);
+  EXPECT_EQ(s.vehicle().named.count("turb"), 1u);
 }
 
 }  // namespace

@@ -12,7 +12,7 @@
 #include <set>
 #include <sstream>
 
-#include "microrov/fil/scenario.hpp"
+#include "microrov/fil/emulator.hpp"
 #include "microrov/report/figure.hpp"
 #include "microrov/station/dead_reckoning.hpp"
 #include "microrov/station/fil_transport.hpp"

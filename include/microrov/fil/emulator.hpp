@@ -57,6 +57,9 @@ class Emulator {
   std::unique_ptr<TwiBus> twi_;
 };
 
+// The firmware ELF the build produced (empty when the build had none).
+std::string default_firmware_elf();
+
 // Data-space addresses of the ATmega328P registers the models use.
 namespace reg {
 constexpr std::uint16_t pinb = 0x23, ddrb = 0x24, portb = 0x25;

@@ -1,7 +1,7 @@
-// Scenario I or II flown by the real firmware: the harness plays the ground station
-// (heartbeats at 1 Hz, PARAM_SET of the gains confirmed by PARAM_VALUE, arm, mode
-// depth+heading, setpoints by the schedule) and records the telemetry columns of
-// vehicle::telemetry_columns() at the control rate.
+// Scenario I or II flown by the real firmware in the emulator, with the ground station (Station
+// over a FilTransport) as the pilot: heartbeats at 1 Hz, the gains by confirmed PARAM_SET, arm,
+// hold at the trim with the sticks, depth+heading hold, setpoints by the schedule; the telemetry
+// columns of vehicle::telemetry_columns() recorded at the control rate.
 #pragma once
 
 #include <cstdint>
@@ -12,7 +12,7 @@
 #include "microrov/vehicle/record.hpp"
 #include "microrov/vehicle/scenario.hpp"
 
-namespace microrov::fil {
+namespace microrov::station {
 
 struct FilScenarioOptions {
   std::string elf;
@@ -26,17 +26,15 @@ struct FilScenarioOptions {
 
 struct FilScenarioResult {
   vehicle::Record record{vehicle::telemetry_columns()};
-  CycleStats cycles;
+  fil::CycleStats cycles;
   double emulated_s = 0.0;
   double wall_s = 0.0;
   int resets = 0;
   std::vector<std::string> statustext;
 };
 
-// Throws std::runtime_error when the firmware does not confirm the gains, arm or mode change.
+// Throws std::runtime_error naming the ELF when the firmware does not answer, or does not
+// confirm the gains, the arming or the mode change.
 FilScenarioResult run_fil_scenario(const FilScenarioOptions& opt);
 
-// The firmware ELF the build produced (empty when the build had none).
-std::string default_firmware_elf();
-
-}  // namespace microrov::fil
+}  // namespace microrov::station
