@@ -52,10 +52,10 @@ json loop_json(const LoopRow& l, const control::AxisSpecs& specs) {
           {"ki", l.ki},
           {"closed_loop_stable", a.closed_loop_stable},
           {"closed_loop_poles", complex_list(a.closed_loop_poles)},
-          {"step", ok ? json{{"peak_time", a.step.peak_time},
-                             {"settling_time", a.step.settling_time},
-                             {"overshoot_pct", a.step.overshoot},
-                             {"rise_time", a.step.rise_time}}
+          {"step", ok ? json{{"peak_time", number(a.step.peak_time)},
+                             {"settling_time", number(a.step.settling_time)},
+                             {"overshoot_pct", number(a.step.overshoot)},
+                             {"rise_time", number(a.step.rise_time)}}
                       : json(nullptr)},
           {"gain_margin_db", number(a.margins.gain_margin_db)},
           {"wcg", number(a.margins.wcg)},
