@@ -1,9 +1,12 @@
-// Step-response characteristics with MATLAB's stepinfo conventions (R2021a and later):
-// - rise time: from 10 % to 90 % of the change y_final - y0 (limits configurable);
+// Step-response characteristics with MATLAB's stepinfo conventions (R2021a and later), for a
+// model from yinit = 0 (the value before the step) over all t >= 0 (docs/lti.md):
+// - rise time: from 10 % to 90 % of the change y_final - yinit (limits configurable);
 // - settling time: the last time the error |y - y_final| exceeds the threshold (2 %) times the
 //   peak of that error, i.e. from then on it stays inside the band;
-// - overshoot and undershoot in % of |y_final - y0|; peak = max |y| and its time;
-// - settling min / max: the extremes of y once the response has reached the upper rise limit.
+// - overshoot and undershoot in % of |y_final - yinit|; peak = sup |y| and where it is reached,
+//   peak_time = +inf when the response never exceeds |y_final| (approached, never reached);
+// - settling min / max: inf and sup of y once the response has reached the upper rise limit
+//   (y_final, the limit, included).
 #pragma once
 
 #include <vector>
@@ -42,14 +45,16 @@ struct StepInfo {
 
 const char* to_string(StepInfo::Status s);
 
-// Characteristics of the model's unit step response, y_final = dcgain. For continuous models with
-// distinct poles the response is evaluated in closed form (partial fractions) and every event time
-// is solved to machine precision; otherwise it is sampled finely and interpolated linearly.
-// Discrete models are characterised at their samples.
+// Characteristics of the model's unit step response, y_final = dcgain. Continuous models: exact,
+// from the closed form of the response (residues, t^k e^{pt} terms for repeated poles), every
+// event bracketed on a grid that resolves each mode and zero and solved to machine precision, up
+// to a horizon after which an envelope bound proves that nothing changes. Discrete models: at
+// their samples, up to a sample after which a Lyapunov bound proves the same. Biproper models
+// start from their feed-through y(0+) = D; improper ones throw std::invalid_argument.
 StepInfo step_info(const TransferFunction& sys, const StepInfoOptions& opt = {});
 
-// Characteristics of sampled data, with y0 = y.front() and the given final value (MATLAB's
-// stepinfo(y, t, yfinal)); times are interpolated linearly between samples.
+// Characteristics of sampled data, with yinit = y.front() and the given final value (MATLAB's
+// stepinfo(y, t, yfinal, yinit)); times are interpolated linearly between samples.
 StepInfo step_info(const std::vector<double>& t, const std::vector<double>& y, double y_final,
                    const StepInfoOptions& opt = {});
 
