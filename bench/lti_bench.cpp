@@ -33,6 +33,31 @@ void BM_StepAndStepInfo_Eq30(benchmark::State& state) {
 }
 BENCHMARK(BM_StepAndStepInfo_Eq30)->Unit(benchmark::kMicrosecond);
 
+// step_info alone on the paper's closed loops: the MPA and MPRL PI loops on eqs 29 and 30 (third
+// order), a P loop on eq 30 (second order) and the MPA heave loop with a 0.2 s thruster lag
+// (fourth order). Arg: which loop.
+lti::TransferFunction step_info_loop(int64_t which) {
+  using vehicle::paper_heave;
+  using vehicle::paper_yaw;
+  switch (which) {
+    case 0: return lti::feedback(lti::pid(400.0, 104.0) * paper_heave(), 1.0);
+    case 1: return lti::feedback(lti::pid(550.0, 120.0) * paper_heave(), 1.0);
+    case 2: return lti::feedback(lti::pid(270.0, 68.0) * paper_yaw(), 1.0);
+    case 3: return lti::feedback(lti::pid(230.0, 90.0) * paper_yaw(), 1.0);
+    case 4: return lti::feedback(lti::pid(400.0, 0.0) * paper_heave(), 1.0);
+    default: return lti::feedback(lti::pid(400.0, 104.0) * paper_heave() * lti::TransferFunction({1.0}, {0.2, 1.0}), 1.0);
+  }
+}
+
+void BM_StepInfo(benchmark::State& state) {
+  const lti::TransferFunction t = step_info_loop(state.range(0));
+  for (auto _ : state) {
+    lti::StepInfo s = lti::step_info(t);
+    benchmark::DoNotOptimize(s);
+  }
+}
+BENCHMARK(BM_StepInfo)->DenseRange(0, 5)->ArgName("loop")->Unit(benchmark::kMicrosecond);
+
 void BM_Margin_Eq30(benchmark::State& state) {
   const lti::TransferFunction l = lti::pid(400.0, 104.0) * vehicle::paper_heave();
   for (auto _ : state) {
