@@ -165,20 +165,17 @@ ClosedForm make_closed_form(const TransferFunction& sys, const Roots& p) {
   cf.y0 = cf.rel_degree == 0 ? num.front() : 0.0;
   cf.lead = num.front();
   const std::size_t n = p.size();
-  double pmax = 0.0, sigma_min = inf;
-  for (const Complex& x : p) {
-    pmax = std::max(pmax, std::abs(x));
-    sigma_min = std::min(sigma_min, -x.real());
-  }
+  double pmax = 0.0;
+  for (const Complex& x : p) pmax = std::max(pmax, std::abs(x));
   // Fujiwara's bound on the zeros' magnitudes: no root factorisation needed.
   double zmax = 0.0;
   for (std::size_t i = 1; i < num.size(); ++i)
     zmax = std::max(zmax, std::pow(std::abs(num[i] / num.front()), 1.0 / static_cast<double>(i)));
   cf.zero_scale = std::max(pmax, 2.0 * zmax);
-  const double t_est = 40.0 / sigma_min;  // beyond the horizon chosen below for any sane residues
 
-  // Single-linkage clusters of poles closer than 1e-3 of their magnitude (a computed m-fold root
-  // spreads by about eps^(1/m): 1e-8 for a double, 6e-6 for a triple, 1e-4 for a quadruple root).
+  // Single-linkage clusters of poles closer than 1 % of their magnitude (a computed m-fold root
+  // spreads by about eps^(1/m): 1e-8 for a double, 1e-5 for a triple, 2e-4 for a quadruple,
+  // 1e-3 for a quintuple, 9e-3 for a sevenfold root).
   std::vector<std::size_t> parent(n);
   for (std::size_t i = 0; i < n; ++i) parent[i] = i;
   auto find = [&](std::size_t i) {
@@ -187,7 +184,7 @@ ClosedForm make_closed_form(const TransferFunction& sys, const Roots& p) {
   };
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j)
-      if (std::abs(p[i] - p[j]) <= 1e-3 * std::max(std::abs(p[i]), std::abs(p[j]))) parent[find(i)] = find(j);
+      if (std::abs(p[i] - p[j]) <= 1e-2 * std::max(std::abs(p[i]), std::abs(p[j]))) parent[find(i)] = find(j);
 
   const Poly dden = polyder(den);
   auto add_simple = [&](const Complex& pi) {
@@ -230,12 +227,20 @@ ClosedForm make_closed_form(const TransferFunction& sys, const Roots& p) {
       if (find(j) == find(i)) radius = std::max(radius, d);
       else dist = std::min(dist, d);
     }
-    const double rho = std::min(dist / 4.0, std::max(4.0 * radius, 0.05 * std::abs(c)));
-    if (rho < 4.0 * radius || rho * t_est > 8.0) {  // not separable: partial fractions after all
+    // The circle: at least twice the cluster's radius and at most half the distance to the other
+    // poles (with 128 points the trapezoidal rule's error for the first 60 coefficients is then
+    // below 2^-68); preferably half the decay rate: as large as that, the round-off of F near
+    // an m-fold pole (about eps (|c| / rho)^m relative) stays small, and no larger, the
+    // round-off of the Taylor coefficients (eps |F| rho^{k+1} / k!, summing to eps |F| rho
+    // e^{rho t}) still decays with the mode. Partial fractions of poles this close would be
+    // garbage (their residues come from G'(p) at a near-double root), so the cluster is only
+    // split up if it cannot be circled at all.
+    const double rho = std::min(dist / 2.0, std::max(2.0 * radius, -0.5 * c.real()));
+    if (rho < 2.0 * radius) {
       for (std::size_t j : members) add_simple(p[j]);
       continue;
     }
-    constexpr int N = 64, K_max = 40;
+    constexpr int N = 128, K_max = 60;
     std::vector<Complex> a(K_max + 1, 0.0);
     for (int k = 0; k < N; ++k) {
       const double th = 2.0 * M_PI * k / N;
@@ -246,11 +251,13 @@ ClosedForm make_closed_form(const TransferFunction& sys, const Roots& p) {
         v *= u / static_cast<double>(j + 1);
       }
     }
-    double biggest = 0.0;
-    for (int j = 0; j <= K_max; ++j) biggest = std::max(biggest, std::abs(a[static_cast<std::size_t>(j)]) * std::pow(t_est, j));
-    std::size_t keep = 1;
-    for (int j = 0; j <= K_max; ++j)
-      if (std::abs(a[static_cast<std::size_t>(j)]) * std::pow(t_est, j) > 1e-18 * biggest) keep = static_cast<std::size_t>(j) + 1;
+    // Truncation: past the multiplicity the true coefficients shrink like radius^k / k! (they
+    // vanish for an exactly repeated pole); keep them while (radius t)^k / k! matters up to 40
+    // time constants of the mode, beyond its life.
+    const double rt = radius * 40.0 / -c.real();
+    std::size_t keep = members.size();
+    for (double term = 1.0; keep < static_cast<std::size_t>(K_max) + 1 && term > 1e-17; ++keep)
+      term *= rt / static_cast<double>(keep - members.size() + 1);
     a.resize(keep);
     for (Complex& x : a) x = self_conjugate ? Complex(x.real(), 0.0) : 2.0 * x;
     Mode m;

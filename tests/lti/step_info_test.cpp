@@ -476,8 +476,17 @@ TEST(StepInfo, MatchesAnIndependentStateSpaceEvaluation) {
   double worst = 0.0;
   std::string worst_what;
   constexpr int loops = 300;
-  for (int trial = 0; trial < loops; ++trial) {
-    const TransferFunction g = random_loop(rng);
+  // Repeated poles (real, complex, mixed) join the random loops.
+  const std::vector<TransferFunction> repeated = {
+      TransferFunction({1.0}, poly({-1.0, -1.0, -1.0, -1.0})),
+      TransferFunction({1.0}, polymul({1.0, 0.4, 1.0}, {1.0, 0.4, 1.0})),
+      TransferFunction({-0.5, 2.0}, poly({-2.0, -2.0, -0.5})),
+      TransferFunction({3.0, 4.0}, polymul(poly({-1.0, -1.0}), {1.0, 0.2, 4.0})),
+      TransferFunction({1.0, 1.0, 1.0}, poly({-0.7, -0.7, -0.7})),
+      TransferFunction({1.0}, polymul({1.0, 0.1, 1.0}, {1.0, 0.1, 1.0})),  // a lightly damped double pair
+      TransferFunction({1.0}, poly({-1.0, -1.0, -1.0, -1.0, -1.0}))};
+  for (int trial = 0; trial < loops + static_cast<int>(repeated.size()); ++trial) {
+    const TransferFunction g = trial < loops ? random_loop(rng) : repeated[static_cast<std::size_t>(trial - loops)];
     const StepInfo s = step_info(g);
     ASSERT_TRUE(s.ok()) << g.to_string();
     double wmax = 0.0, smin = 1e300;
@@ -511,7 +520,8 @@ TEST(StepInfo, MatchesAnIndependentStateSpaceEvaluation) {
     check("peak", s.peak, r.peak, yf);
     check("peak_time", s.peak_time, r.peak_time, 1e-9);
   }
-  std::printf("[ property ] %d loops, worst relative error %.3g (%s)\n", loops, worst, worst_what.c_str());
+  std::printf("[ property ] %d loops, worst relative error %.3g (%s)\n", loops + static_cast<int>(repeated.size()), worst,
+              worst_what.c_str());
 }
 
 TEST(StepInfo, DiscreteModelsUseTheirSamples) {
@@ -520,6 +530,42 @@ TEST(StepInfo, DiscreteModelsUseTheirSamples) {
   ASSERT_TRUE(s.ok());
   EXPECT_NEAR(s.rise_time, 0.3, 1e-12);
   EXPECT_NEAR(s.settling_time, 0.6, 1e-12);  // 1 - 0.5^6 = 0.984: first sample inside the 2 % band
+}
+
+TEST(StepInfo, DiscreteHorizonCoversEverySampleThatMatters) {
+  // 0.001/(z - 0.999): y[k] = 1 - 0.999^k, monotone. The last sample outside the 2 % band is
+  // k = 3910 (0.999^3910 = 0.020001), so settling is at sample 3911; the supremum 1 is never reached.
+  StepInfo s = step_info(TransferFunction({0.001}, {1.0, -0.999}, 0.01));
+  ASSERT_TRUE(s.ok());
+  EXPECT_NEAR(s.settling_time, 39.11, 1e-9);
+  EXPECT_EQ(s.peak, s.steady_state);  // dcgain: 1 - 9e-16 in floating point
+  EXPECT_TRUE(std::isinf(s.peak_time));
+  EXPECT_EQ(s.settling_max, s.steady_state);
+  // Deadbeat (0.5 z + 0.5)/z^2: 0, 0.5, 1, 1, ...: the final value is reached at sample 2.
+  s = step_info(TransferFunction({0.5, 0.5}, {1.0, 0.0, 0.0}, 0.1));
+  ASSERT_TRUE(s.ok());
+  EXPECT_NEAR(s.rise_time, 0.1, 1e-12);
+  EXPECT_NEAR(s.settling_time, 0.2, 1e-12);
+  EXPECT_NEAR(s.peak, 1.0, 1e-15);
+  EXPECT_NEAR(s.peak_time, 0.2, 1e-12);
+  EXPECT_EQ(s.overshoot, 0.0);
+  // A lightly damped pair, r = 0.995 at 0.3 rad a sample: the metrics are those of the samples,
+  // computed here by brute force over 20 000 samples (the error is then below 1e-40).
+  const double r = 0.995, th = 0.3;
+  const TransferFunction g({1 - 2 * r * std::cos(th) + r * r}, {1.0, -2 * r * std::cos(th), r * r}, 0.05);
+  s = step_info(g);
+  ASSERT_TRUE(s.ok());
+  std::vector<double> y(20000, 0.0);
+  const double a1 = 2 * r * std::cos(th), a2 = -r * r, b = 1 - a1 - a2;
+  for (std::size_t k = 2; k < y.size(); ++k) y[k] = a1 * y[k - 1] + a2 * y[k - 2] + b;  // y[0] = y[1] = 0
+  std::size_t k_pk = 0, last_out = 0;
+  for (std::size_t k = 0; k < y.size(); ++k) {
+    if (y[k] > y[k_pk]) k_pk = k;
+    if (std::abs(y[k] - 1) > 0.02 * 1.0) last_out = k;  // the peak error is |y[0] - 1| = 1
+  }
+  EXPECT_NEAR(s.peak_time, 0.05 * static_cast<double>(k_pk), 1e-12);
+  EXPECT_NEAR(s.peak, y[k_pk], 1e-12);
+  EXPECT_NEAR(s.settling_time, 0.05 * static_cast<double>(last_out + 1), 1e-9);
 }
 
 TEST(StepInfo, FromDataUsesTheGivenFinalValue) {
