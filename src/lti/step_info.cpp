@@ -137,8 +137,9 @@ Complex horner(const Poly& p, Complex x) {
   return v;
 }
 
+// The mode with P's coefficients a: the derivatives' polynomials, the envelope's coefficients and
+// the grid step that resolves it (16 steps a period when it oscillates).
 void finish_mode(Mode& m, std::vector<Complex> a) {
-  // Drop trailing coefficients that are negligible (the series of a cluster decays factorially).
   m.q[0] = std::move(a);
   m.mag.clear();
   for (const Complex& x : m.q[0]) m.mag.push_back(std::abs(x));
@@ -155,7 +156,7 @@ void finish_mode(Mode& m, std::vector<Complex> a) {
   m.cap = (m.c.imag() != 0.0 ? 0.4 : (m.q[0].size() > 1 ? 0.5 : 1.0)) / w;
 }
 
-// Builds the closed form; false if a cluster cannot be separated (never for simple poles).
+// The closed form of a stable continuous model's step response (poles p of G, none at 0).
 ClosedForm make_closed_form(const TransferFunction& sys, const Roots& p) {
   ClosedForm cf;
   const Poly& num = sys.num();
