@@ -266,9 +266,13 @@ ClosedForm make_closed_form(const TransferFunction& sys, const Roots& p) {
     finish_mode(m, std::move(a));
     cf.modes.push_back(std::move(m));
   }
+  // Round-off level of y: that of the sum, or what the closed form makes of y(0+), known
+  // exactly, if worse (the residues carry the error of the computed poles).
   double amp = std::abs(cf.y_final);
   for (const Mode& m : cf.modes) amp += m.mag.front();
-  cf.noise = 64.0 * eps * amp;
+  double v[1];
+  cf.eval(0.0, 0, v);
+  cf.noise = std::max(64.0 * eps * amp, 8.0 * std::abs(v[0] - cf.y0));
   return cf;
 }
 
@@ -511,11 +515,15 @@ class ExactStep {
     }
     const double nz = cf_.noise;
     if (pk <= std::abs(yf) + nz) {
-      // Never above the limit: the peak is |y_final|, reached at a point before the end (a tie,
-      // such as y(0+) = -y_final) or else approached as t -> inf.
-      const bool reached = pk >= std::abs(yf) - nz && t_pk < P.back().t;
+      // Never above the limit: the peak is |y_final|, approached as t -> inf, unless the response
+      // ties it on the other side (y = -y_final, as y(0+) of (1 - s)/(1 + s)).
       pk = std::abs(yf);
-      if (!reached) t_pk = inf;
+      t_pk = inf;
+      for (const Point& q : P)
+        if (std::abs(q.y) >= pk - nz && std::abs(q.y - yf) > pk) {
+          t_pk = q.t;
+          break;
+        }
     }
     info.peak = pk;
     info.peak_time = t_pk;

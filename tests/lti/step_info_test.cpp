@@ -476,8 +476,12 @@ TEST(StepInfo, MatchesAnIndependentStateSpaceEvaluation) {
   double worst = 0.0;
   std::string worst_what;
   constexpr int loops = 300;
-  // Repeated poles (real, complex, mixed) join the random loops.
+  // Repeated poles (real, complex, mixed) join the random loops, and two eighth-order loops
+  // whose residues carry more round-off than the sum (no undershoot; no peak reached).
   const std::vector<TransferFunction> repeated = {
+      TransferFunction({92.8978}, {1, 12.4048, 70.071, 236.548, 514.679, 719.47, 613.599, 285.603, 54.6577}),
+      TransferFunction({-0.00081773, 0.00153701, 0.00434751, -0.0480227, 0.336729, -0.107017, 0.310959, 0.243183},
+                       {1, 5.95423, 14.6745, 22.197, 23.9488, 17.0184, 7.58787, 1.90851, 0.193372}),
       TransferFunction({1.0}, poly({-1.0, -1.0, -1.0, -1.0})),
       TransferFunction({1.0}, polymul({1.0, 0.4, 1.0}, {1.0, 0.4, 1.0})),
       TransferFunction({-0.5, 2.0}, poly({-2.0, -2.0, -0.5})),
