@@ -27,6 +27,7 @@ inline float bits_float(uint32_t u) {
   return f;
 }
 
+inline void put_u8(uint8_t* p, uint8_t v) { p[0] = v; }
 inline void put_u16(uint8_t* p, uint16_t v) {
   p[0] = static_cast<uint8_t>(v);
   p[1] = static_cast<uint8_t>(v >> 8);
@@ -66,6 +67,49 @@ class PayloadReader {
  private:
   const uint8_t* p_;
   unsigned len_;
+};
+
+// How a message field of type T goes on the wire: size (bytes), element_size (for arrays, the
+// element's: MAVLink's wire order sorts by it), put(p, v) and get(reader, at, v). Only the field
+// types of the messages here are defined; another (e.g. double, which the AVR makes 4 bytes)
+// does not compile. put and get are forced inline: under the firmware's -finline-limit=3 the
+// getters would otherwise stay calls, not the loads of a hand-written unpack().
+template <typename T>
+struct WireField;
+template <typename T, uint8_t Size, void (*Put)(uint8_t*, T), T (PayloadReader::*Get)(unsigned) const>
+struct WireScalar {
+  static constexpr uint8_t size = Size;
+  static constexpr uint8_t element_size = Size;
+  __attribute__((always_inline)) static void put(uint8_t* p, T v) { Put(p, v); }
+  __attribute__((always_inline)) static void get(const PayloadReader& r, unsigned at, T& v) { v = (r.*Get)(at); }
+};
+template <> struct WireField<uint8_t> : WireScalar<uint8_t, 1, put_u8, &PayloadReader::u8> {};
+template <> struct WireField<uint16_t> : WireScalar<uint16_t, 2, put_u16, &PayloadReader::u16> {};
+template <> struct WireField<int16_t> : WireScalar<int16_t, 2, put_i16, &PayloadReader::i16> {};
+template <> struct WireField<uint32_t> : WireScalar<uint32_t, 4, put_u32, &PayloadReader::u32> {};
+template <> struct WireField<int32_t> : WireScalar<int32_t, 4, put_i32, &PayloadReader::i32> {};
+template <> struct WireField<float> : WireScalar<float, 4, put_float, &PayloadReader::f32> {};
+// Arrays: the elements one after the other (paramN, servoN_raw).
+template <typename T, size_t N>
+struct WireField<T[N]> {
+  static_assert(N * WireField<T>::size <= 255, "fits a payload");
+  static constexpr uint8_t element_size = WireField<T>::size;
+  static constexpr uint8_t size = static_cast<uint8_t>(N * element_size);
+  __attribute__((always_inline)) static void put(uint8_t* p, const T (&v)[N]) {
+    for (uint8_t i = 0; i < N; ++i) WireField<T>::put(p + element_size * i, v[i]);
+  }
+  __attribute__((always_inline)) static void get(const PayloadReader& r, unsigned at, T (&v)[N]) {
+    for (uint8_t i = 0; i < N; ++i) WireField<T>::get(r, at + element_size * i, v[i]);
+  }
+};
+// Texts: char[N] (see set_text and the others below).
+template <size_t N>
+struct WireField<char[N]> {
+  static_assert(N <= 255, "fits a payload");
+  static constexpr uint8_t element_size = 1;
+  static constexpr uint8_t size = static_cast<uint8_t>(N);
+  __attribute__((always_inline)) static void put(uint8_t* p, const char (&s)[N]) { put_text(p, s); }
+  __attribute__((always_inline)) static void get(const PayloadReader& r, unsigned at, char (&s)[N]) { r.text(at, s); }
 };
 
 // char[N] fields (param ids, names, status text). A text of exactly N characters has no NUL.
