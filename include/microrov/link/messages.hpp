@@ -2,14 +2,17 @@
 // from the definitions (see docs/link.md for the table and where the constants were checked).
 // Freestanding C++14.
 //
-// Each struct carries id, crc_extra, length (bytes pack() writes: base fields plus the extension
-// fields modelled here) and base_length (without extensions). pack(payload) writes the fields in
-// wire order — base fields sorted by type size, largest first, extensions last — and returns
-// length; unpack(payload, len) reads them back, zero-extending short payloads and ignoring
-// extension bytes not modelled. Frame with encode()/Sender and decode() from frame.hpp.
+// Each message is declared once, as the list of its fields in wire order — base fields sorted by
+// type size, largest first, extensions last — with their types and default values (see "how a
+// message is declared"). Each struct carries id, crc_extra, length (bytes pack() writes: base
+// fields plus the extension fields modelled here) and base_length (without extensions).
+// pack(payload) writes the fields and returns length; unpack(payload, len) reads them back,
+// zero-extending short payloads and ignoring extension bytes not modelled. Frame with
+// encode()/Sender and decode() from frame.hpp.
 #ifndef MICROROV_LINK_MESSAGES_HPP
 #define MICROROV_LINK_MESSAGES_HPP
 
+#include <stddef.h>
 #include <stdint.h>
 
 #include "microrov/link/frame.hpp"
@@ -18,24 +21,96 @@
 namespace microrov {
 namespace link {
 
-template <uint32_t Id, uint8_t CrcExtra, uint8_t Length, uint8_t BaseLength>
+// Id and CRC_EXTRA, and common.xml's base and full payload lengths, as published; Length and
+// BaseLength as the field list adds them up (MICROROV_LINK_LENGTHS), checked against them.
+template <uint32_t Id, uint8_t CrcExtra, uint8_t XmlBaseLength, uint8_t XmlLength, unsigned Length, unsigned BaseLength>
 struct MessageInfo {
+  static_assert(BaseLength == XmlBaseLength, "the base fields add up to common.xml's base length");
+  static_assert(BaseLength <= Length && Length <= XmlLength, "the extensions modelled are common.xml's, or fewer");
   static constexpr uint32_t id = Id;
   static constexpr uint8_t crc_extra = CrcExtra;
-  static constexpr uint8_t length = Length;
-  static constexpr uint8_t base_length = BaseLength;
+  static constexpr uint8_t length = static_cast<uint8_t>(Length);
+  static constexpr uint8_t base_length = static_cast<uint8_t>(BaseLength);
 };
 #if __cplusplus < 201703L
 // C++14 needs namespace-scope definitions once a constant is bound to a reference.
-template <uint32_t I, uint8_t C, uint8_t L, uint8_t B>
-constexpr uint32_t MessageInfo<I, C, L, B>::id;
-template <uint32_t I, uint8_t C, uint8_t L, uint8_t B>
-constexpr uint8_t MessageInfo<I, C, L, B>::crc_extra;
-template <uint32_t I, uint8_t C, uint8_t L, uint8_t B>
-constexpr uint8_t MessageInfo<I, C, L, B>::length;
-template <uint32_t I, uint8_t C, uint8_t L, uint8_t B>
-constexpr uint8_t MessageInfo<I, C, L, B>::base_length;
+template <uint32_t I, uint8_t C, uint8_t XB, uint8_t XL, unsigned L, unsigned B>
+constexpr uint32_t MessageInfo<I, C, XB, XL, L, B>::id;
+template <uint32_t I, uint8_t C, uint8_t XB, uint8_t XL, unsigned L, unsigned B>
+constexpr uint8_t MessageInfo<I, C, XB, XL, L, B>::crc_extra;
+template <uint32_t I, uint8_t C, uint8_t XB, uint8_t XL, unsigned L, unsigned B>
+constexpr uint8_t MessageInfo<I, C, XB, XL, L, B>::length;
+template <uint32_t I, uint8_t C, uint8_t XB, uint8_t XL, unsigned L, unsigned B>
+constexpr uint8_t MessageInfo<I, C, XB, XL, L, B>::base_length;
 #endif
+
+// ---- how a message is declared ----
+// Once: an X-macro lists its fields in wire order, and the struct expands the list.
+//
+//   #define MICROROV_LINK_EXAMPLE(BASE, EXT)      one entry a line, each ending in a backslash:
+//     BASE(uint32_t, time_boot_ms, 0)               base fields: type size largest first (arrays
+//     BASE(char[10], name, {})                      by their element type), equal sizes in XML order
+//     EXT(uint16_t, extra, 0)                       extensions modelled, in XML order
+//   struct Example : MessageInfo<id, crc_extra, base length, length (both common.xml's),
+//                                MICROROV_LINK_LENGTHS(MICROROV_LINK_EXAMPLE)> {
+//     MICROROV_LINK_MESSAGE(MICROROV_LINK_EXAMPLE)
+//     (helpers)
+//   };
+//
+// An entry is a type that has a WireField (wire.hpp: uint8_t, int16_t, uint16_t, int32_t,
+// uint32_t, float, an array of one, char[N] for texts), the member's name and its default value.
+// MICROROV_LINK_LENGTHS adds up the sizes for length and base_length. MICROROV_LINK_MESSAGE
+// declares the members; a Layout struct of one uint8_t[size] per field, so that
+// offsetof(Msg::Layout, field) is the field's offset in the payload; pack() and unpack(), which
+// put and get each field at its offset; and for_each_field(visit), which calls
+// visit(type, name, offset, extension) per field (type and name as written in the list). The
+// compiler checks that the base fields are in wire order and add up to common.xml's base length,
+// and that the extensions do not pass its full length.
+template <typename T>
+using field_t = T;  // so that an array type can be written as one macro argument: char[16]
+
+constexpr bool largest_first(unsigned) { return true; }
+template <typename... Rest>
+constexpr bool largest_first(unsigned a, unsigned b, Rest... rest) {
+  return a >= b && largest_first(b, rest...);
+}
+
+#define MICROROV_LINK_SKIP(type, name, init)
+#define MICROROV_LINK_SIZE(type, name, init) +::microrov::link::WireField<type>::size
+#define MICROROV_LINK_ELEMENT_SIZE(type, name, init) , ::microrov::link::WireField<type>::element_size
+#define MICROROV_LINK_MEMBER(type, name, init) ::microrov::link::field_t<type> name = init;
+#define MICROROV_LINK_LAYOUT(type, name, init) uint8_t name[::microrov::link::WireField<type>::size];
+#define MICROROV_LINK_PUT(type, name, init) ::microrov::link::WireField<type>::put(out_ + offsetof(Layout, name), name);
+#define MICROROV_LINK_GET(type, name, init) \
+  ::microrov::link::WireField<type>::get(in_, static_cast<unsigned>(offsetof(Layout, name)), name);
+#define MICROROV_LINK_VISIT(type, name, extension) \
+  visit(#type, #name, static_cast<uint8_t>(offsetof(Layout, name)), extension);
+#define MICROROV_LINK_VISIT_BASE(type, name, init) MICROROV_LINK_VISIT(type, name, false)
+#define MICROROV_LINK_VISIT_EXTENSION(type, name, init) MICROROV_LINK_VISIT(type, name, true)
+
+// Length and BaseLength of MessageInfo.
+#define MICROROV_LINK_LENGTHS(FIELDS) \
+  (0 FIELDS(MICROROV_LINK_SIZE, MICROROV_LINK_SIZE)), (0 FIELDS(MICROROV_LINK_SIZE, MICROROV_LINK_SKIP))
+
+#define MICROROV_LINK_MESSAGE(FIELDS)                                                                     \
+  FIELDS(MICROROV_LINK_MEMBER, MICROROV_LINK_MEMBER)                                                      \
+  struct Layout {                                                                                         \
+    FIELDS(MICROROV_LINK_LAYOUT, MICROROV_LINK_LAYOUT)                                                    \
+  };                                                                                                      \
+  static_assert(::microrov::link::largest_first(255 FIELDS(MICROROV_LINK_ELEMENT_SIZE, MICROROV_LINK_SKIP)), \
+                "the base fields in wire order: by type size, largest first");                            \
+  uint8_t pack(uint8_t* out_) const {                                                                     \
+    FIELDS(MICROROV_LINK_PUT, MICROROV_LINK_PUT)                                                          \
+    return length;                                                                                        \
+  }                                                                                                       \
+  void unpack(const uint8_t* payload_, uint8_t len_) {                                                    \
+    const ::microrov::link::PayloadReader in_(payload_, len_);                                            \
+    FIELDS(MICROROV_LINK_GET, MICROROV_LINK_GET)                                                          \
+  }                                                                                                       \
+  template <typename Visitor>                                                                             \
+  static void for_each_field(Visitor&& visit) {                                                          \
+    FIELDS(MICROROV_LINK_VISIT_BASE, MICROROV_LINK_VISIT_EXTENSION)                                       \
+  }
 
 // ---- enum values from common.xml / minimal.xml used here ----
 constexpr uint8_t mav_type_submarine = 12;
@@ -108,32 +183,15 @@ constexpr uint8_t mode_count = 6;
 
 // ---- messages ----
 
-struct Heartbeat : MessageInfo<0, 50, 9, 9> {
-  uint32_t custom_mode = 0;
-  uint8_t type = mav_type_submarine;
-  uint8_t autopilot = mav_autopilot_generic;
-  uint8_t base_mode = 0;
-  uint8_t system_status = mav_state_standby;
-  uint8_t mavlink_version = mavlink_protocol_version;
-
-  uint8_t pack(uint8_t* p) const {
-    put_u32(p, custom_mode);
-    p[4] = type;
-    p[5] = autopilot;
-    p[6] = base_mode;
-    p[7] = system_status;
-    p[8] = mavlink_version;
-    return length;
-  }
-  void unpack(const uint8_t* payload, uint8_t len) {
-    const PayloadReader r(payload, len);
-    custom_mode = r.u32(0);
-    type = r.u8(4);
-    autopilot = r.u8(5);
-    base_mode = r.u8(6);
-    system_status = r.u8(7);
-    mavlink_version = r.u8(8);
-  }
+#define MICROROV_LINK_HEARTBEAT(BASE, EXT)         \
+  BASE(uint32_t, custom_mode, 0)                   \
+  BASE(uint8_t, type, mav_type_submarine)          \
+  BASE(uint8_t, autopilot, mav_autopilot_generic)  \
+  BASE(uint8_t, base_mode, 0)                      \
+  BASE(uint8_t, system_status, mav_state_standby)  \
+  BASE(uint8_t, mavlink_version, mavlink_protocol_version)
+struct Heartbeat : MessageInfo<0, 50, 9, 9, MICROROV_LINK_LENGTHS(MICROROV_LINK_HEARTBEAT)> {
+  MICROROV_LINK_MESSAGE(MICROROV_LINK_HEARTBEAT)
 
   bool armed() const { return (base_mode & mav_mode_flag_safety_armed) != 0; }
   // False unless base_mode says custom_mode is in use and it holds one of our modes.
@@ -160,351 +218,150 @@ inline Heartbeat vehicle_heartbeat(Mode mode) {
 
 // param_id: up to 16 characters, NUL-padded, no NUL when all 16 are used (see set_text,
 // text_equals, copy_text in wire.hpp). param_index -1: look the parameter up by param_id.
-struct ParamRequestRead : MessageInfo<20, 214, 20, 20> {
-  int16_t param_index = -1;
-  uint8_t target_system = 0;
-  uint8_t target_component = 0;
-  char param_id[16] = {};
-
-  uint8_t pack(uint8_t* p) const {
-    put_i16(p, param_index);
-    p[2] = target_system;
-    p[3] = target_component;
-    put_text(p + 4, param_id);
-    return length;
-  }
-  void unpack(const uint8_t* payload, uint8_t len) {
-    const PayloadReader r(payload, len);
-    param_index = r.i16(0);
-    target_system = r.u8(2);
-    target_component = r.u8(3);
-    r.text(4, param_id);
-  }
+#define MICROROV_LINK_PARAM_REQUEST_READ(BASE, EXT) \
+  BASE(int16_t, param_index, -1)                    \
+  BASE(uint8_t, target_system, 0)                   \
+  BASE(uint8_t, target_component, 0)                \
+  BASE(char[16], param_id, {})
+struct ParamRequestRead : MessageInfo<20, 214, 20, 20, MICROROV_LINK_LENGTHS(MICROROV_LINK_PARAM_REQUEST_READ)> {
+  MICROROV_LINK_MESSAGE(MICROROV_LINK_PARAM_REQUEST_READ)
 };
 
-struct ParamRequestList : MessageInfo<21, 159, 2, 2> {
-  uint8_t target_system = 0;
-  uint8_t target_component = 0;
-
-  uint8_t pack(uint8_t* p) const {
-    p[0] = target_system;
-    p[1] = target_component;
-    return length;
-  }
-  void unpack(const uint8_t* payload, uint8_t len) {
-    const PayloadReader r(payload, len);
-    target_system = r.u8(0);
-    target_component = r.u8(1);
-  }
+#define MICROROV_LINK_PARAM_REQUEST_LIST(BASE, EXT) \
+  BASE(uint8_t, target_system, 0)                   \
+  BASE(uint8_t, target_component, 0)
+struct ParamRequestList : MessageInfo<21, 159, 2, 2, MICROROV_LINK_LENGTHS(MICROROV_LINK_PARAM_REQUEST_LIST)> {
+  MICROROV_LINK_MESSAGE(MICROROV_LINK_PARAM_REQUEST_LIST)
 };
 
-struct ParamValue : MessageInfo<22, 220, 25, 25> {
-  float param_value = 0.0f;
-  uint16_t param_count = 0;
-  uint16_t param_index = 0;
-  char param_id[16] = {};
-  uint8_t param_type = mav_param_type_real32;
-
-  uint8_t pack(uint8_t* p) const {
-    put_float(p, param_value);
-    put_u16(p + 4, param_count);
-    put_u16(p + 6, param_index);
-    put_text(p + 8, param_id);
-    p[24] = param_type;
-    return length;
-  }
-  void unpack(const uint8_t* payload, uint8_t len) {
-    const PayloadReader r(payload, len);
-    param_value = r.f32(0);
-    param_count = r.u16(4);
-    param_index = r.u16(6);
-    r.text(8, param_id);
-    param_type = r.u8(24);
-  }
+#define MICROROV_LINK_PARAM_VALUE(BASE, EXT) \
+  BASE(float, param_value, 0.0f)             \
+  BASE(uint16_t, param_count, 0)             \
+  BASE(uint16_t, param_index, 0)             \
+  BASE(char[16], param_id, {})               \
+  BASE(uint8_t, param_type, mav_param_type_real32)
+struct ParamValue : MessageInfo<22, 220, 25, 25, MICROROV_LINK_LENGTHS(MICROROV_LINK_PARAM_VALUE)> {
+  MICROROV_LINK_MESSAGE(MICROROV_LINK_PARAM_VALUE)
 };
 
-struct ParamSet : MessageInfo<23, 168, 23, 23> {
-  float param_value = 0.0f;
-  uint8_t target_system = 0;
-  uint8_t target_component = 0;
-  char param_id[16] = {};
-  uint8_t param_type = mav_param_type_real32;
-
-  uint8_t pack(uint8_t* p) const {
-    put_float(p, param_value);
-    p[4] = target_system;
-    p[5] = target_component;
-    put_text(p + 6, param_id);
-    p[22] = param_type;
-    return length;
-  }
-  void unpack(const uint8_t* payload, uint8_t len) {
-    const PayloadReader r(payload, len);
-    param_value = r.f32(0);
-    target_system = r.u8(4);
-    target_component = r.u8(5);
-    r.text(6, param_id);
-    param_type = r.u8(22);
-  }
+#define MICROROV_LINK_PARAM_SET(BASE, EXT) \
+  BASE(float, param_value, 0.0f)           \
+  BASE(uint8_t, target_system, 0)          \
+  BASE(uint8_t, target_component, 0)       \
+  BASE(char[16], param_id, {})             \
+  BASE(uint8_t, param_type, mav_param_type_real32)
+struct ParamSet : MessageInfo<23, 168, 23, 23, MICROROV_LINK_LENGTHS(MICROROV_LINK_PARAM_SET)> {
+  MICROROV_LINK_MESSAGE(MICROROV_LINK_PARAM_SET)
 };
 
 // Pressures in hPa, temperatures in cdegC; temperature_press_diff is an extension (0: none).
-struct ScaledPressure : MessageInfo<29, 115, 16, 14> {
-  uint32_t time_boot_ms = 0;
-  float press_abs = 0.0f;
-  float press_diff = 0.0f;
-  int16_t temperature = 0;
-  int16_t temperature_press_diff = 0;
-
-  uint8_t pack(uint8_t* p) const {
-    put_u32(p, time_boot_ms);
-    put_float(p + 4, press_abs);
-    put_float(p + 8, press_diff);
-    put_i16(p + 12, temperature);
-    put_i16(p + 14, temperature_press_diff);
-    return length;
-  }
-  void unpack(const uint8_t* payload, uint8_t len) {
-    const PayloadReader r(payload, len);
-    time_boot_ms = r.u32(0);
-    press_abs = r.f32(4);
-    press_diff = r.f32(8);
-    temperature = r.i16(12);
-    temperature_press_diff = r.i16(14);
-  }
+#define MICROROV_LINK_SCALED_PRESSURE(BASE, EXT) \
+  BASE(uint32_t, time_boot_ms, 0)                \
+  BASE(float, press_abs, 0.0f)                   \
+  BASE(float, press_diff, 0.0f)                  \
+  BASE(int16_t, temperature, 0)                  \
+  EXT(int16_t, temperature_press_diff, 0)
+struct ScaledPressure : MessageInfo<29, 115, 14, 16, MICROROV_LINK_LENGTHS(MICROROV_LINK_SCALED_PRESSURE)> {
+  MICROROV_LINK_MESSAGE(MICROROV_LINK_SCALED_PRESSURE)
 };
 
 // rad and rad/s.
-struct Attitude : MessageInfo<30, 39, 28, 28> {
-  uint32_t time_boot_ms = 0;
-  float roll = 0.0f;
-  float pitch = 0.0f;
-  float yaw = 0.0f;
-  float rollspeed = 0.0f;
-  float pitchspeed = 0.0f;
-  float yawspeed = 0.0f;
-
-  uint8_t pack(uint8_t* p) const {
-    put_u32(p, time_boot_ms);
-    put_float(p + 4, roll);
-    put_float(p + 8, pitch);
-    put_float(p + 12, yaw);
-    put_float(p + 16, rollspeed);
-    put_float(p + 20, pitchspeed);
-    put_float(p + 24, yawspeed);
-    return length;
-  }
-  void unpack(const uint8_t* payload, uint8_t len) {
-    const PayloadReader r(payload, len);
-    time_boot_ms = r.u32(0);
-    roll = r.f32(4);
-    pitch = r.f32(8);
-    yaw = r.f32(12);
-    rollspeed = r.f32(16);
-    pitchspeed = r.f32(20);
-    yawspeed = r.f32(24);
-  }
+#define MICROROV_LINK_ATTITUDE(BASE, EXT) \
+  BASE(uint32_t, time_boot_ms, 0)         \
+  BASE(float, roll, 0.0f)                 \
+  BASE(float, pitch, 0.0f)                \
+  BASE(float, yaw, 0.0f)                  \
+  BASE(float, rollspeed, 0.0f)            \
+  BASE(float, pitchspeed, 0.0f)           \
+  BASE(float, yawspeed, 0.0f)
+struct Attitude : MessageInfo<30, 39, 28, 28, MICROROV_LINK_LENGTHS(MICROROV_LINK_ATTITUDE)> {
+  MICROROV_LINK_MESSAGE(MICROROV_LINK_ATTITUDE)
 };
 
 // m and m/s, NED: z is the depth.
-struct LocalPositionNed : MessageInfo<32, 185, 28, 28> {
-  uint32_t time_boot_ms = 0;
-  float x = 0.0f;
-  float y = 0.0f;
-  float z = 0.0f;
-  float vx = 0.0f;
-  float vy = 0.0f;
-  float vz = 0.0f;
-
-  uint8_t pack(uint8_t* p) const {
-    put_u32(p, time_boot_ms);
-    put_float(p + 4, x);
-    put_float(p + 8, y);
-    put_float(p + 12, z);
-    put_float(p + 16, vx);
-    put_float(p + 20, vy);
-    put_float(p + 24, vz);
-    return length;
-  }
-  void unpack(const uint8_t* payload, uint8_t len) {
-    const PayloadReader r(payload, len);
-    time_boot_ms = r.u32(0);
-    x = r.f32(4);
-    y = r.f32(8);
-    z = r.f32(12);
-    vx = r.f32(16);
-    vy = r.f32(20);
-    vz = r.f32(24);
-  }
+#define MICROROV_LINK_LOCAL_POSITION_NED(BASE, EXT) \
+  BASE(uint32_t, time_boot_ms, 0)                   \
+  BASE(float, x, 0.0f)                              \
+  BASE(float, y, 0.0f)                              \
+  BASE(float, z, 0.0f)                              \
+  BASE(float, vx, 0.0f)                             \
+  BASE(float, vy, 0.0f)                             \
+  BASE(float, vz, 0.0f)
+struct LocalPositionNed : MessageInfo<32, 185, 28, 28, MICROROV_LINK_LENGTHS(MICROROV_LINK_LOCAL_POSITION_NED)> {
+  MICROROV_LINK_MESSAGE(MICROROV_LINK_LOCAL_POSITION_NED)
 };
 
 // servo_raw[i] is servoN_raw with N = i + 1, in us. The extensions servo9..16_raw are not
 // modelled (three thrusters): they are not sent and are ignored on receipt.
-struct ServoOutputRaw : MessageInfo<36, 222, 21, 21> {
-  uint32_t time_usec = 0;
-  uint16_t servo_raw[8] = {};
-  uint8_t port = 0;
-
-  uint8_t pack(uint8_t* p) const {
-    put_u32(p, time_usec);
-    for (uint8_t i = 0; i < 8; ++i) put_u16(p + 4 + 2 * i, servo_raw[i]);
-    p[20] = port;
-    return length;
-  }
-  void unpack(const uint8_t* payload, uint8_t len) {
-    const PayloadReader r(payload, len);
-    time_usec = r.u32(0);
-    for (uint8_t i = 0; i < 8; ++i) servo_raw[i] = r.u16(4u + 2u * i);
-    port = r.u8(20);
-  }
+#define MICROROV_LINK_SERVO_OUTPUT_RAW(BASE, EXT) \
+  BASE(uint32_t, time_usec, 0)                    \
+  BASE(uint16_t[8], servo_raw, {})                \
+  BASE(uint8_t, port, 0)
+struct ServoOutputRaw : MessageInfo<36, 222, 21, 37, MICROROV_LINK_LENGTHS(MICROROV_LINK_SERVO_OUTPUT_RAW)> {
+  MICROROV_LINK_MESSAGE(MICROROV_LINK_SERVO_OUTPUT_RAW)
 };
 
 // Axes in [-1000, 1000] (z: ArduSub convention [0, 1000], 500 neutral), INT16_MAX = invalid.
 // Extensions (buttons2, enabled_extensions, s, t, aux1..6) are not modelled.
-struct ManualControl : MessageInfo<69, 243, 11, 11> {
-  int16_t x = 0;
-  int16_t y = 0;
-  int16_t z = 0;
-  int16_t r = 0;
-  uint16_t buttons = 0;
-  uint8_t target = 0;
-
-  uint8_t pack(uint8_t* p) const {
-    put_i16(p, x);
-    put_i16(p + 2, y);
-    put_i16(p + 4, z);
-    put_i16(p + 6, r);
-    put_u16(p + 8, buttons);
-    p[10] = target;
-    return length;
-  }
-  void unpack(const uint8_t* payload, uint8_t len) {
-    const PayloadReader rd(payload, len);
-    x = rd.i16(0);
-    y = rd.i16(2);
-    z = rd.i16(4);
-    r = rd.i16(6);
-    buttons = rd.u16(8);
-    target = rd.u8(10);
-  }
+#define MICROROV_LINK_MANUAL_CONTROL(BASE, EXT) \
+  BASE(int16_t, x, 0)                           \
+  BASE(int16_t, y, 0)                           \
+  BASE(int16_t, z, 0)                           \
+  BASE(int16_t, r, 0)                           \
+  BASE(uint16_t, buttons, 0)                    \
+  BASE(uint8_t, target, 0)
+struct ManualControl : MessageInfo<69, 243, 11, 30, MICROROV_LINK_LENGTHS(MICROROV_LINK_MANUAL_CONTROL)> {
+  MICROROV_LINK_MESSAGE(MICROROV_LINK_MANUAL_CONTROL)
 };
 
 // param[i] is paramN with N = i + 1.
-struct CommandLong : MessageInfo<76, 152, 33, 33> {
-  float param[7] = {};
-  uint16_t command = 0;
-  uint8_t target_system = 0;
-  uint8_t target_component = 0;
-  uint8_t confirmation = 0;
-
-  uint8_t pack(uint8_t* p) const {
-    for (uint8_t i = 0; i < 7; ++i) put_float(p + 4 * i, param[i]);
-    put_u16(p + 28, command);
-    p[30] = target_system;
-    p[31] = target_component;
-    p[32] = confirmation;
-    return length;
-  }
-  void unpack(const uint8_t* payload, uint8_t len) {
-    const PayloadReader r(payload, len);
-    for (uint8_t i = 0; i < 7; ++i) param[i] = r.f32(4u * i);
-    command = r.u16(28);
-    target_system = r.u8(30);
-    target_component = r.u8(31);
-    confirmation = r.u8(32);
-  }
+#define MICROROV_LINK_COMMAND_LONG(BASE, EXT) \
+  BASE(float[7], param, {})                   \
+  BASE(uint16_t, command, 0)                  \
+  BASE(uint8_t, target_system, 0)             \
+  BASE(uint8_t, target_component, 0)          \
+  BASE(uint8_t, confirmation, 0)
+struct CommandLong : MessageInfo<76, 152, 33, 33, MICROROV_LINK_LENGTHS(MICROROV_LINK_COMMAND_LONG)> {
+  MICROROV_LINK_MESSAGE(MICROROV_LINK_COMMAND_LONG)
 };
 
 // progress, result_param2 and the targets are extensions, all modelled.
-struct CommandAck : MessageInfo<77, 143, 10, 3> {
-  uint16_t command = 0;
-  uint8_t result = 0;
-  uint8_t progress = 0;
-  int32_t result_param2 = 0;
-  uint8_t target_system = 0;
-  uint8_t target_component = 0;
-
-  uint8_t pack(uint8_t* p) const {
-    put_u16(p, command);
-    p[2] = result;
-    p[3] = progress;
-    put_i32(p + 4, result_param2);
-    p[8] = target_system;
-    p[9] = target_component;
-    return length;
-  }
-  void unpack(const uint8_t* payload, uint8_t len) {
-    const PayloadReader r(payload, len);
-    command = r.u16(0);
-    result = r.u8(2);
-    progress = r.u8(3);
-    result_param2 = r.i32(4);
-    target_system = r.u8(8);
-    target_component = r.u8(9);
-  }
+#define MICROROV_LINK_COMMAND_ACK(BASE, EXT) \
+  BASE(uint16_t, command, 0)                 \
+  BASE(uint8_t, result, 0)                   \
+  EXT(uint8_t, progress, 0)                  \
+  EXT(int32_t, result_param2, 0)             \
+  EXT(uint8_t, target_system, 0)             \
+  EXT(uint8_t, target_component, 0)
+struct CommandAck : MessageInfo<77, 143, 3, 10, MICROROV_LINK_LENGTHS(MICROROV_LINK_COMMAND_ACK)> {
+  MICROROV_LINK_MESSAGE(MICROROV_LINK_COMMAND_ACK)
 };
 
 // The station's depth (z, m, positive down) and heading (yaw, rad) setpoints; type_mask says
 // which of the fields count (position_target_* bits set = ignored).
-struct SetPositionTargetLocalNed : MessageInfo<84, 143, 53, 53> {
-  uint32_t time_boot_ms = 0;
-  float x = 0.0f;
-  float y = 0.0f;
-  float z = 0.0f;
-  float vx = 0.0f;
-  float vy = 0.0f;
-  float vz = 0.0f;
-  float afx = 0.0f;
-  float afy = 0.0f;
-  float afz = 0.0f;
-  float yaw = 0.0f;
-  float yaw_rate = 0.0f;
-  uint16_t type_mask = position_target_depth_yaw_only;
-  uint8_t target_system = 0;
-  uint8_t target_component = 0;
-  uint8_t coordinate_frame = mav_frame_local_ned;
+#define MICROROV_LINK_SET_POSITION_TARGET_LOCAL_NED(BASE, EXT) \
+  BASE(uint32_t, time_boot_ms, 0)                              \
+  BASE(float, x, 0.0f)                                         \
+  BASE(float, y, 0.0f)                                         \
+  BASE(float, z, 0.0f)                                         \
+  BASE(float, vx, 0.0f)                                        \
+  BASE(float, vy, 0.0f)                                        \
+  BASE(float, vz, 0.0f)                                        \
+  BASE(float, afx, 0.0f)                                       \
+  BASE(float, afy, 0.0f)                                       \
+  BASE(float, afz, 0.0f)                                       \
+  BASE(float, yaw, 0.0f)                                       \
+  BASE(float, yaw_rate, 0.0f)                                  \
+  BASE(uint16_t, type_mask, position_target_depth_yaw_only)    \
+  BASE(uint8_t, target_system, 0)                              \
+  BASE(uint8_t, target_component, 0)                           \
+  BASE(uint8_t, coordinate_frame, mav_frame_local_ned)
+struct SetPositionTargetLocalNed
+    : MessageInfo<84, 143, 53, 53, MICROROV_LINK_LENGTHS(MICROROV_LINK_SET_POSITION_TARGET_LOCAL_NED)> {
+  MICROROV_LINK_MESSAGE(MICROROV_LINK_SET_POSITION_TARGET_LOCAL_NED)
 
   bool uses_depth() const { return (type_mask & position_target_z_ignore) == 0; }
   bool uses_yaw() const { return (type_mask & position_target_yaw_ignore) == 0; }
-
-  uint8_t pack(uint8_t* p) const {
-    put_u32(p, time_boot_ms);
-    put_float(p + 4, x);
-    put_float(p + 8, y);
-    put_float(p + 12, z);
-    put_float(p + 16, vx);
-    put_float(p + 20, vy);
-    put_float(p + 24, vz);
-    put_float(p + 28, afx);
-    put_float(p + 32, afy);
-    put_float(p + 36, afz);
-    put_float(p + 40, yaw);
-    put_float(p + 44, yaw_rate);
-    put_u16(p + 48, type_mask);
-    p[50] = target_system;
-    p[51] = target_component;
-    p[52] = coordinate_frame;
-    return length;
-  }
-  void unpack(const uint8_t* payload, uint8_t len) {
-    const PayloadReader r(payload, len);
-    time_boot_ms = r.u32(0);
-    x = r.f32(4);
-    y = r.f32(8);
-    z = r.f32(12);
-    vx = r.f32(16);
-    vy = r.f32(20);
-    vz = r.f32(24);
-    afx = r.f32(28);
-    afy = r.f32(32);
-    afz = r.f32(36);
-    yaw = r.f32(40);
-    yaw_rate = r.f32(44);
-    type_mask = r.u16(48);
-    target_system = r.u8(50);
-    target_component = r.u8(51);
-    coordinate_frame = r.u8(52);
-  }
 };
 
 inline SetPositionTargetLocalNed depth_yaw_target(float depth_m, float yaw_rad, uint8_t target_system,
@@ -519,48 +376,24 @@ inline SetPositionTargetLocalNed depth_yaw_target(float depth_m, float yaw_rad, 
 }
 
 // name: up to 10 characters, no NUL when all 10 are used.
-struct NamedValueFloat : MessageInfo<251, 170, 18, 18> {
-  uint32_t time_boot_ms = 0;
-  float value = 0.0f;
-  char name[10] = {};
-
-  uint8_t pack(uint8_t* p) const {
-    put_u32(p, time_boot_ms);
-    put_float(p + 4, value);
-    put_text(p + 8, name);
-    return length;
-  }
-  void unpack(const uint8_t* payload, uint8_t len) {
-    const PayloadReader r(payload, len);
-    time_boot_ms = r.u32(0);
-    value = r.f32(4);
-    r.text(8, name);
-  }
+#define MICROROV_LINK_NAMED_VALUE_FLOAT(BASE, EXT) \
+  BASE(uint32_t, time_boot_ms, 0)                  \
+  BASE(float, value, 0.0f)                         \
+  BASE(char[10], name, {})
+struct NamedValueFloat : MessageInfo<251, 170, 18, 18, MICROROV_LINK_LENGTHS(MICROROV_LINK_NAMED_VALUE_FLOAT)> {
+  MICROROV_LINK_MESSAGE(MICROROV_LINK_NAMED_VALUE_FLOAT)
 };
 
 // text: up to 50 characters, no NUL when all 50 are used. text_id (common.xml's "id", renamed
 // because id is the message id here) and chunk_seq are extensions that join longer texts
 // (text_id 0: a single-chunk text).
-struct Statustext : MessageInfo<253, 83, 54, 51> {
-  uint8_t severity = mav_severity_info;
-  char text[50] = {};
-  uint16_t text_id = 0;
-  uint8_t chunk_seq = 0;
-
-  uint8_t pack(uint8_t* p) const {
-    p[0] = severity;
-    put_text(p + 1, text);
-    put_u16(p + 51, text_id);
-    p[53] = chunk_seq;
-    return length;
-  }
-  void unpack(const uint8_t* payload, uint8_t len) {
-    const PayloadReader r(payload, len);
-    severity = r.u8(0);
-    r.text(1, text);
-    text_id = r.u16(51);
-    chunk_seq = r.u8(53);
-  }
+#define MICROROV_LINK_STATUSTEXT(BASE, EXT) \
+  BASE(uint8_t, severity, mav_severity_info) \
+  BASE(char[50], text, {})                   \
+  EXT(uint16_t, text_id, 0)                  \
+  EXT(uint8_t, chunk_seq, 0)
+struct Statustext : MessageInfo<253, 83, 51, 54, MICROROV_LINK_LENGTHS(MICROROV_LINK_STATUSTEXT)> {
+  MICROROV_LINK_MESSAGE(MICROROV_LINK_STATUSTEXT)
 };
 
 // CRC_EXTRA of the messages above, -1 for any other id (the decoder cannot check those).
@@ -591,5 +424,22 @@ inline int16_t crc_extra_of(uint32_t msgid) {
 
 }  // namespace link
 }  // namespace microrov
+
+// The field lists are this header's own; the macros that expand them stay, for other messages.
+#undef MICROROV_LINK_HEARTBEAT
+#undef MICROROV_LINK_PARAM_REQUEST_READ
+#undef MICROROV_LINK_PARAM_REQUEST_LIST
+#undef MICROROV_LINK_PARAM_VALUE
+#undef MICROROV_LINK_PARAM_SET
+#undef MICROROV_LINK_SCALED_PRESSURE
+#undef MICROROV_LINK_ATTITUDE
+#undef MICROROV_LINK_LOCAL_POSITION_NED
+#undef MICROROV_LINK_SERVO_OUTPUT_RAW
+#undef MICROROV_LINK_MANUAL_CONTROL
+#undef MICROROV_LINK_COMMAND_LONG
+#undef MICROROV_LINK_COMMAND_ACK
+#undef MICROROV_LINK_SET_POSITION_TARGET_LOCAL_NED
+#undef MICROROV_LINK_NAMED_VALUE_FLOAT
+#undef MICROROV_LINK_STATUSTEXT
 
 #endif
