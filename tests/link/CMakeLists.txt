@@ -11,6 +11,20 @@ set_target_properties(link_freestanding_check PROPERTIES CXX_STANDARD 14 CXX_EXT
 target_compile_options(link_freestanding_check PRIVATE -ffreestanding -fno-exceptions -fno-rtti -nostdinc++)
 microrov_warnings(link_freestanding_check)
 
+# The checks of a message declaration in messages.hpp fire: declaration_checks.cpp compiles as it
+# is, and each broken declaration it has (-DBROKEN=n) fails with its check's message.
+set(declaration_check ${CMAKE_CXX_COMPILER} -std=c++14 -fsyntax-only -Wall -Wextra -Wpedantic -Werror
+                      -I${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/declaration_checks.cpp)
+add_test(NAME link.DeclarationChecks.Valid COMMAND ${declaration_check} -DBROKEN=0)
+add_test(NAME link.DeclarationChecks.WireOrder COMMAND ${declaration_check} -DBROKEN=1)
+add_test(NAME link.DeclarationChecks.BaseLength COMMAND ${declaration_check} -DBROKEN=2)
+add_test(NAME link.DeclarationChecks.FullLength COMMAND ${declaration_check} -DBROKEN=3)
+add_test(NAME link.DeclarationChecks.UnknownType COMMAND ${declaration_check} -DBROKEN=4)
+set_tests_properties(link.DeclarationChecks.WireOrder PROPERTIES PASS_REGULAR_EXPRESSION "by type size, largest first")
+set_tests_properties(link.DeclarationChecks.BaseLength PROPERTIES PASS_REGULAR_EXPRESSION "common.xml's base length")
+set_tests_properties(link.DeclarationChecks.FullLength PROPERTIES PASS_REGULAR_EXPRESSION "common.xml's, or fewer")
+set_tests_properties(link.DeclarationChecks.UnknownType PROPERTIES PASS_REGULAR_EXPRESSION "WireField<double>")
+
 # ...and for the vehicle's microcontroller, when the AVR toolchain is installed (scripts/setup.sh).
 find_program(MICROROV_AVR_GXX avr-g++)
 if(MICROROV_AVR_GXX)

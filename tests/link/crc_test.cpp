@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -34,6 +36,45 @@ uint8_t crc_extra(const char* message, const std::vector<Field>& fields) {
     if (f.array_length != 0) crc = link::crc_accumulate(f.array_length, crc);
   }
   return static_cast<uint8_t>((crc & 0xFF) ^ (crc >> 8));
+}
+
+// The same from a declaration in messages.hpp, through its for_each_field: the published byte
+// comes out only when its base fields are common.xml's, in wire order. Member names are
+// common.xml's but for numbered fields kept as an array: servo_raw[8] is servo1_raw ...
+// servo8_raw, param[7] param1 ... param7 (the number goes before the first '_', or last).
+template <typename Msg>
+uint8_t declared_crc_extra(const char* message) {
+  struct Declared {
+    std::string type, name;
+    uint8_t array_length;
+  };
+  std::vector<Declared> declared;
+  Msg::for_each_field([&](const char* type, const char* name, uint8_t, bool extension) {
+    if (extension) return;  // not in CRC_EXTRA
+    const std::string t = type;
+    const std::size_t bracket = t.find('[');
+    if (bracket == std::string::npos) {
+      declared.push_back({t, name, 0});
+      return;
+    }
+    const std::string element = t.substr(0, bracket);
+    const int n = std::stoi(t.substr(bracket + 1));
+    if (element == "char") {
+      declared.push_back({element, name, static_cast<uint8_t>(n)});
+      return;
+    }
+    const std::string base = name;
+    const std::size_t at = std::min(base.find('_'), base.size());
+    for (int i = 1; i <= n; ++i) declared.push_back({element, base.substr(0, at) + std::to_string(i) + base.substr(at), 0});
+  });
+  std::vector<Field> fields;
+  for (const Declared& d : declared) fields.push_back({d.type.c_str(), d.name.c_str(), d.array_length});
+  return crc_extra(message, fields);
+}
+
+template <typename Msg>
+void expect_declared_crc_extra(const char* message) {
+  EXPECT_EQ(declared_crc_extra<Msg>(message), Msg::crc_extra) << message;
 }
 
 }  // namespace
@@ -114,6 +155,24 @@ TEST(Crc, ExtraBytesFollowFromTheMessageDefinitions) {
             link::NamedValueFloat::crc_extra);
   EXPECT_EQ(crc_extra("STATUSTEXT", {{"uint8_t", "severity", 0}, {"char", "text", 50}}),
             link::Statustext::crc_extra);
+}
+
+TEST(Crc, ExtraBytesFollowFromTheDeclarations) {
+  expect_declared_crc_extra<link::Heartbeat>("HEARTBEAT");
+  expect_declared_crc_extra<link::ParamRequestRead>("PARAM_REQUEST_READ");
+  expect_declared_crc_extra<link::ParamRequestList>("PARAM_REQUEST_LIST");
+  expect_declared_crc_extra<link::ParamValue>("PARAM_VALUE");
+  expect_declared_crc_extra<link::ParamSet>("PARAM_SET");
+  expect_declared_crc_extra<link::ScaledPressure>("SCALED_PRESSURE");
+  expect_declared_crc_extra<link::Attitude>("ATTITUDE");
+  expect_declared_crc_extra<link::LocalPositionNed>("LOCAL_POSITION_NED");
+  expect_declared_crc_extra<link::ServoOutputRaw>("SERVO_OUTPUT_RAW");
+  expect_declared_crc_extra<link::ManualControl>("MANUAL_CONTROL");
+  expect_declared_crc_extra<link::CommandLong>("COMMAND_LONG");
+  expect_declared_crc_extra<link::CommandAck>("COMMAND_ACK");
+  expect_declared_crc_extra<link::SetPositionTargetLocalNed>("SET_POSITION_TARGET_LOCAL_NED");
+  expect_declared_crc_extra<link::NamedValueFloat>("NAMED_VALUE_FLOAT");
+  expect_declared_crc_extra<link::Statustext>("STATUSTEXT");
 }
 
 TEST(Crc, ExtraBytesAreThePublishedOnes) {
