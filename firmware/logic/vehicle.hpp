@@ -5,10 +5,10 @@
 #ifndef MICROROV_FW_VEHICLE_HPP
 #define MICROROV_FW_VEHICLE_HPP
 
+#include <stddef.h>
 #include <stdint.h>
 
 #ifdef __AVR__
-#include <stddef.h>
 inline void* operator new(size_t, void* p) noexcept { return p; }  // no <new> in avr-libc
 #else
 #include <new>
@@ -172,14 +172,22 @@ class Vehicle {
     emit(buf, Msg::id, Msg::crc_extra, Msg::length);
   }
   // ATTITUDE and LOCAL_POSITION_NED have one wire shape, time_boot_ms u32 and six floats, of
-  // which the vehicle fills the third (yaw, z) and the sixth (yaw rate, vz): one packer for both.
-  static_assert(link::Attitude::length == 28 && link::LocalPositionNed::length == 28, "time + 6 floats");
+  // which the vehicle fills the third (yaw, z) and the sixth (yaw rate, vz): one packer for both,
+  // at ATTITUDE's offsets, which the static_asserts hold LOCAL_POSITION_NED's to.
+  using AttitudeLayout = link::Attitude::Layout;
+  using PositionLayout = link::LocalPositionNed::Layout;
+  static_assert(link::Attitude::length == link::LocalPositionNed::length &&
+                    offsetof(AttitudeLayout, time_boot_ms) == offsetof(PositionLayout, time_boot_ms) &&
+                    offsetof(AttitudeLayout, yaw) == offsetof(PositionLayout, z) &&
+                    offsetof(AttitudeLayout, yawspeed) == offsetof(PositionLayout, vz),
+                "ATTITUDE and LOCAL_POSITION_NED: time, and the third and sixth floats, in the same places");
   __attribute__((noinline)) void send_time6(uint8_t id, uint8_t crc_extra, uint32_t t, float third, float sixth) {
     uint8_t buf[link::frame_capacity<link::Attitude>()] = {};
-    link::put_u32(buf + link::header_len, t);
-    link::put_float(buf + link::header_len + 12, third);
-    link::put_float(buf + link::header_len + 24, sixth);
-    emit(buf, id, crc_extra, 28);
+    uint8_t* p = buf + link::header_len;
+    link::put_u32(p + offsetof(AttitudeLayout, time_boot_ms), t);
+    link::put_float(p + offsetof(AttitudeLayout, yaw), third);
+    link::put_float(p + offsetof(AttitudeLayout, yawspeed), sixth);
+    emit(buf, id, crc_extra, link::Attitude::length);
   }
   __attribute__((noinline)) void send_named(Named which, float value, uint32_t now_ms) {
     link::NamedValueFloat n;
@@ -196,11 +204,14 @@ class Vehicle {
   // thrust-command units (the simulator's and the CSV's), truncated: 1000..2000 at the vertical
   // thruster's +-500, 1200..1800 at the rear's +-300. servo4..8 zero (unused).
   __attribute__((noinline)) void send_servos(uint32_t now_ms) {
+    using Servos = link::ServoOutputRaw::Layout;
     uint8_t buf[link::frame_capacity<link::ServoOutputRaw>()] = {};
     uint8_t* p = buf + link::header_len;
-    link::put_u32(p, now_ms * 1000u);
+    link::put_u32(p + offsetof(Servos, time_usec), now_ms * 1000u);
     const float u[3] = {out_.vertical, out_.left, out_.right};
-    for (uint8_t i = 0; i < 3; ++i) link::put_u16(p + 4 + 2 * i, static_cast<uint16_t>(1500 + static_cast<int16_t>(u[i])));
+    for (uint8_t i = 0; i < 3; ++i)
+      link::put_u16(p + offsetof(Servos, servo_raw) + sizeof(uint16_t) * i,
+                    static_cast<uint16_t>(1500 + static_cast<int16_t>(u[i])));
     emit(buf, link::ServoOutputRaw::id, link::ServoOutputRaw::crc_extra, link::ServoOutputRaw::length);
   }
   __attribute__((noinline)) void emit(uint8_t* buf, uint8_t id, uint8_t crc_extra, uint8_t len) {
@@ -317,33 +328,35 @@ inline void Vehicle::on_frame(const link::Frame& f, uint32_t now_ms) {
       sup_.heartbeat(now_ms);
       break;
     case link::CommandLong::id: {
-      // Read in place (a full unpack costs the AVR 150 bytes more): link::CommandLong's wire
-      // order has param1..7 at 0, 4, .. 24, command 28, target_system 30.
+      // The fields used are read in place, at link::CommandLong's offsets (a full unpack costs
+      // the AVR 150 bytes more).
       const link::PayloadReader rd(f.payload(), f.payload_len());
-      const uint8_t target = rd.u8(30);
+      const uint8_t target = rd.u8(offsetof(link::CommandLong::Layout, target_system));
       if (target == 0 || target == vehicle_sysid) command(rd, f.sysid(), f.compid(), now_ms);
       break;
     }
     case link::ManualControl::id: {
-      // x 0, z 4, r 6, target 10 (link::ManualControl's wire order), read in place.
+      // x, z, r and target, read in place at link::ManualControl's offsets.
       // x forward, r clockwise: +-1000; z ArduSub-style 0..1000 with 500 neutral, up positive,
       // while the vertical command is positive down.
+      using Sticks = link::ManualControl::Layout;
       const link::PayloadReader rd(f.payload(), f.payload_len());
-      const uint8_t target = rd.u8(10);
+      const uint8_t target = rd.u8(offsetof(Sticks, target));
       if (target != 0 && target != vehicle_sysid) break;
-      surge_ = static_cast<float>(rd.i16(0)) * rear_per_stick_;
-      yaw_ = static_cast<float>(rd.i16(6)) * rear_per_stick_;
-      heave_ = static_cast<float>(500 - rd.i16(4)) * vert_per_stick_;
+      surge_ = static_cast<float>(rd.i16(offsetof(Sticks, x))) * rear_per_stick_;
+      yaw_ = static_cast<float>(rd.i16(offsetof(Sticks, r))) * rear_per_stick_;
+      heave_ = static_cast<float>(500 - rd.i16(offsetof(Sticks, z))) * vert_per_stick_;
       break;
     }
     case link::SetPositionTargetLocalNed::id: {
-      // z 12, yaw 40, type_mask 48, target_system 50 (link::SetPositionTargetLocalNed's wire
-      // order), read in place.
+      // z, yaw, type_mask and target_system, read in place at link::SetPositionTargetLocalNed's
+      // offsets.
+      using Target = link::SetPositionTargetLocalNed::Layout;
       const link::PayloadReader rd(f.payload(), f.payload_len());
-      const uint8_t target = rd.u8(50);
+      const uint8_t target = rd.u8(offsetof(Target, target_system));
       if (target != 0 && target != vehicle_sysid) break;
-      const uint16_t mask = rd.u16(48);
-      const float z = rd.f32(12), yaw = rd.f32(40);
+      const uint16_t mask = rd.u16(offsetof(Target, type_mask));
+      const float z = rd.f32(offsetof(Target, z)), yaw = rd.f32(offsetof(Target, yaw));
       if ((mask & link::position_target_z_ignore) == 0 && z == z) {  // NaN compares unequal
         const float maxd = params_[p_depth_max_m];
         depth_sp_ = z < 0.0f ? 0.0f : (z > maxd ? maxd : z);
@@ -361,20 +374,27 @@ inline void Vehicle::on_frame(const link::Frame& f, uint32_t now_ms) {
       break;
     case link::ParamRequestRead::id:
     case link::ParamSet::id: {
-      // One reader for both: PARAM_SET has param_value 0, target_system 4, param_id 6;
-      // PARAM_REQUEST_READ param_index 0 (-1: by name), target_system 2, param_id 4.
+      // One reader for both, at each message's offsets: PARAM_SET's param_value, target_system
+      // and param_id; PARAM_REQUEST_READ's param_index (-1: by name), target_system and param_id.
+      // param_id lies the same distance after target_system in both.
+      using Set = link::ParamSet::Layout;
+      using Read = link::ParamRequestRead::Layout;
+      constexpr unsigned id_after_target =
+          static_cast<unsigned>(offsetof(Set, param_id) - offsetof(Set, target_system));
+      static_assert(offsetof(Read, param_id) - offsetof(Read, target_system) == id_after_target,
+                    "param_id after target_system alike in PARAM_SET and PARAM_REQUEST_READ");
       const link::PayloadReader rd(f.payload(), f.payload_len());
       const bool set = f.msgid() == link::ParamSet::id;
-      const uint8_t at = set ? 4 : 2;
+      const uint8_t at = static_cast<uint8_t>(set ? offsetof(Set, target_system) : offsetof(Read, target_system));
       const uint8_t target = rd.u8(at);
       if (target != 0 && target != vehicle_sysid) break;
-      char id[16];
-      rd.text(at + 2u, id);
+      decltype(link::ParamSet::param_id) id;
+      rd.text(at + id_after_target, id);
       uint8_t i = ParamStore::find(id);
-      const int16_t index = rd.i16(0);
+      const int16_t index = rd.i16(offsetof(Read, param_index));
       if (!set && index >= 0) i = index < param_count ? static_cast<uint8_t>(index) : static_cast<uint8_t>(param_count);
       if (i >= param_count) break;  // unknown: no PARAM_VALUE (the station times out)
-      if (set && params_.set(i, rd.f32(0)) == SetResult::accepted) {
+      if (set && params_.set(i, rd.f32(offsetof(Set, param_value))) == SetResult::accepted) {
         if (i <= p_yaw_ki) apply_gains();
         if (i == p_hv_ff) mimo().set_heave_to_yaw_ff(params_[i]);
         derive();
@@ -388,9 +408,10 @@ inline void Vehicle::on_frame(const link::Frame& f, uint32_t now_ms) {
 }
 
 __attribute__((always_inline)) inline void Vehicle::command(const link::PayloadReader& rd, uint8_t sysid, uint8_t compid, uint32_t now_ms) {
+  using Cmd = link::CommandLong::Layout;
   const Mode before = sup_.mode();
-  const uint16_t cmd = rd.u16(28);
-  const float param1 = rd.f32(0);
+  const uint16_t cmd = rd.u16(offsetof(Cmd, command));
+  const float param1 = rd.f32(offsetof(Cmd, param));
   uint8_t result = link::mav_result_unsupported;
   const bool link_up = sup_.link_ok(now_ms, hb_timeout_ms());
   if (cmd == link::mav_cmd_component_arm_disarm) {
@@ -398,7 +419,7 @@ __attribute__((always_inline)) inline void Vehicle::command(const link::PayloadR
     if (on && !sup_.armed()) latch_rates();
     result = sup_.arm(on, link_up);
   } else if (cmd == link::mav_cmd_do_set_mode) {
-    const float m = rd.f32(4);
+    const float m = rd.f32(offsetof(Cmd, param) + sizeof(float));  // param2
     result = (m >= 0.0f && m < static_cast<float>(link::mode_count))
                  ? sup_.set_mode(static_cast<Mode>(static_cast<uint8_t>(m)), !depth_health_.fault(), !gyro_health_.fault())
                  : link::mav_result_denied;
