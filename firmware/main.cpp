@@ -30,8 +30,10 @@ int16_t received_crc_extra(uint32_t id) {
   }
 }
 
-// The largest frame the vehicle takes: SET_POSITION_TARGET_LOCAL_NED (53 bytes), signed.
-link::BasicDecoder<78> rx(&received_crc_extra);
+// The largest frame the vehicle takes: SET_POSITION_TARGET_LOCAL_NED (no extensions: its length
+// is common.xml's full one), signed.
+constexpr uint16_t rx_capacity = link::frame_capacity<link::SetPositionTargetLocalNed>() + link::signature_len;
+link::BasicDecoder<rx_capacity> rx(&received_crc_extra);
 Vehicle vehicle;
 
 // Copies the parameter image to EEPROM a byte at a time, never waiting for the EEPROM.
