@@ -13,6 +13,7 @@
 namespace microrov::sysid {
 // The sysid tests excite their models with the project's own signals.
 using excitation::multistep;
+using excitation::prbs;
 using excitation::MultistepOptions;
 using excitation::random_binary;
 }  // namespace microrov::sysid
