@@ -1,7 +1,9 @@
 #include "microrov/lti/discretize.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <unsupported/Eigen/MatrixFunctions>
@@ -39,6 +41,9 @@ double tustin_a(double ts, double w) {
   if (w * ts / 2.0 >= M_PI / 2.0) throw std::invalid_argument("tustin: pre-warp frequency must be below the Nyquist frequency");
   return std::tan(w * ts / 2.0) / w;
 }
+
+// Coefficients (and matrix entries) that vanish to this, relative to the largest, are round-off.
+constexpr double roundoff = 1e3 * std::numeric_limits<double>::epsilon();
 
 std::string complex_str(std::complex<double> z) {
   std::ostringstream os;
@@ -117,6 +122,26 @@ struct LogResult {
   MatrixXd a, b, c;  // continuous A and the (possibly augmented) discrete B and C
 };
 
+// Eigenvalues at z = 0, which have no logarithm: one within 1e-9 of the origin, or a cluster of m
+// within the (eps ||A||)^(1/m) to which round-off splits an m-fold zero eigenvalue.
+void refuse_poles_at_origin(const Eigen::VectorXcd& ev, double scale) {
+  std::vector<double> mag;
+  for (Index i = 0; i < ev.size(); ++i) mag.push_back(std::abs(ev[i]) / scale);
+  std::sort(mag.begin(), mag.end());
+  for (std::size_t m = mag.size(); m >= 1; --m) {
+    const double radius = std::max(1e-9, std::pow(roundoff, 1.0 / static_cast<double>(m)));
+    if (mag[m - 1] > radius) continue;
+    std::ostringstream os;
+    os.precision(3);
+    if (m == 1)
+      os << "d2c: pole at z = 0 (|z| = " << mag[0] * scale << ", a pure delay) has no continuous-time equivalent";
+    else
+      os << "d2c: " << m << " poles at z = 0 (a cluster of |z| <= " << mag[m - 1] * scale
+         << ", round-off of a " << m << "-fold pole at the origin: a pure delay) have no continuous-time equivalent";
+    throw std::domain_error(os.str());
+  }
+}
+
 LogResult real_log(const StateSpace& sys, bool add_states) {
   const Index n = sys.order();
   const double ts = sys.ts;
@@ -124,10 +149,9 @@ LogResult real_log(const StateSpace& sys, bool add_states) {
   if (es.info() != Eigen::Success) throw std::runtime_error("d2c: eigenvalue iteration did not converge");
   const auto& ev = es.eigenvalues();
   const double tol = 1e-9 * std::max(1.0, sys.a.norm());
+  refuse_poles_at_origin(ev, std::max(1.0, sys.a.norm()));
   bool negative = false;
   for (Index i = 0; i < n; ++i) {
-    if (std::abs(ev[i]) <= tol)
-      throw std::domain_error("d2c: pole at z = 0 (a pure delay) has no continuous-time equivalent");
     if (std::abs(ev[i].imag()) <= tol && ev[i].real() < 0.0) {
       if (!add_states)
         throw std::domain_error("d2c: pole at z = " + complex_str(ev[i]) +
@@ -139,6 +163,14 @@ LogResult real_log(const StateSpace& sys, bool add_states) {
   if (!negative) {
     const MatrixXd a = sys.a.log() / ts;
     if (!a.allFinite()) throw std::domain_error("d2c: matrix logarithm failed");
+    // exp(A Ts) must give the discrete A back: the logarithm of a nearly defective matrix can fail.
+    const double miss = ((a * ts).exp() - sys.a).norm() / std::max(1.0, sys.a.norm());
+    if (!(miss <= d2c_tolerance)) {
+      std::ostringstream os;
+      os.precision(3);
+      os << "d2c: the matrix logarithm is inaccurate (exp(A Ts) misses the discrete A by " << miss << ", relative)";
+      throw std::domain_error(os.str());
+    }
     return {a, sys.b, sys.c};
   }
   // Real modal form: V^-1 Ad V block diagonal with 1x1 real and 2x2 [[re, im], [-im, re]] blocks.
@@ -203,8 +235,9 @@ StateSpace d2c(const StateSpace& sys, const D2cOptions& opt) {
       LogResult l = real_log(sys, opt.add_states);
       MatrixXd phi, gamma;
       expm_integral(l.a, ts, phi, gamma);  // Bd = Gamma B  =>  B = Gamma^-1 Bd
-      const Eigen::PartialPivLU<MatrixXd> lu(gamma);
-      return StateSpace(l.a, lu.solve(l.b), l.c, sys.d, 0.0);
+      const MatrixXd b = Eigen::PartialPivLU<MatrixXd>(gamma).solve(l.b);
+      if (!b.allFinite()) throw std::domain_error("d2c: the hold's integral of exp(A t) is singular (no continuous B)");
+      return StateSpace(l.a, b, l.c, sys.d, 0.0);
     }
     case Method::foh: {
       if (opt.add_states) throw std::invalid_argument("d2c(foh): extra states are only supported with zoh");
@@ -219,6 +252,7 @@ StateSpace d2c(const StateSpace& sys, const D2cOptions& opt) {
       // Bd = (M1 + (Phi - I) M2) B and Dd = D + C M2 B, the inverse of c2d(foh).
       const MatrixXd k = m1 + (phi - MatrixXd::Identity(n, n)) * m2;
       const MatrixXd b = Eigen::PartialPivLU<MatrixXd>(k).solve(sys.b);
+      if (!b.allFinite()) throw std::domain_error("d2c(foh): the hold's input matrix is singular (no continuous B)");
       return StateSpace(l.a, b, sys.c, sys.d - sys.c * m2 * b, 0.0);
     }
     case Method::tustin: {
@@ -239,9 +273,76 @@ StateSpace d2c(const StateSpace& sys, const D2cOptions& opt) {
   throw std::logic_error("d2c: unknown method");
 }
 
-TransferFunction d2c(const TransferFunction& sys, const D2cOptions& opt) {
+TransferFunction c2d(const DelayedTransferFunction& sys, double ts, const C2dOptions& opt) {
+  require_positive_ts(ts);
+  if (!(sys.delay_s >= 0.0) || !std::isfinite(sys.delay_s))
+    throw std::invalid_argument("c2d: a delay must be a non-negative number of seconds");
+  const double samples = std::round(sys.delay_s / ts);
+  if (std::abs(sys.delay_s - samples * ts) > 1e-9 * std::max(ts, sys.delay_s)) {
+    std::ostringstream os;
+    os << "c2d: a delay of " << sys.delay_s << " s is not a whole number of samples of " << ts
+       << " s (fractional delays are not supported)";
+    throw std::invalid_argument(os.str());
+  }
+  const TransferFunction d = c2d(sys.tf, ts, opt);
+  Poly den = d.den();
+  den.resize(den.size() + static_cast<std::size_t>(samples), 0.0);  // z^-k
+  return TransferFunction(d.num(), std::move(den), ts);
+}
+
+DelayedTransferFunction extract_delay(const TransferFunction& sys) {
+  if (!sys.is_discrete()) throw std::invalid_argument("extract_delay: model is continuous");
+  Poly num = sys.num(), den = sys.den();
+  if (num.size() == 1 && num[0] == 0.0) return {TransferFunction(num, {1.0}, sys.ts()), 0.0};
+  // Poles at z = 0 from the coefficients, not from roots: an m-fold root at the origin is split by
+  // round-off to |z| ~ eps^(1/m), far enough out to pass for a very fast pole.
+  const std::size_t at_origin = roots_at_origin(den, roundoff);
+  const std::size_t cancelled = std::min(at_origin, roots_at_origin(num, roundoff));
+  const std::size_t delay = at_origin - cancelled;
+  den.resize(den.size() - at_origin);
+  num.resize(num.size() - cancelled);
+  if (num.size() > den.size()) {
+    const std::size_t left = num.size() - den.size();
+    std::ostringstream os;
+    os << "d2c: of the model's " << delay << " poles at z = 0 only " << delay - left
+       << " can be a delay: its numerator's degree exceeds the rest of its denominator's by " << left
+       << ", so " << (left == 1 ? "one stays a pole" : std::to_string(left) + " stay poles")
+       << " at the origin, part of a moving average (a sum of delayed terms, as in an FIR model)"
+          " that no continuous model with a single dead time samples to";
+    throw std::domain_error(os.str());
+  }
+  return {TransferFunction(num, den, sys.ts()), static_cast<double>(delay) * sys.ts()};
+}
+
+DelayedTransferFunction d2c_with_delay(const TransferFunction& sys, const D2cOptions& opt) {
   if (!sys.is_discrete()) throw std::invalid_argument("d2c: model is already continuous");
-  return ss2tf(d2c(tf2ss(sys), opt));
+  const DelayedTransferFunction split = extract_delay(sys);
+  const TransferFunction& h = split.tf;
+  if (h.order() == 0) return {TransferFunction::gain(h.num()[0]), split.delay_s};
+  const TransferFunction c = ss2tf(d2c(tf2ss(h), opt));
+  // Never return a model that does not sample back to the one given.
+  const double miss = coefficient_mismatch(c2d(c, h.ts(), {opt.method, opt.prewarp_rad_s}), h);
+  if (!(miss <= d2c_tolerance)) {
+    std::ostringstream os;
+    os.precision(3);
+    os << "d2c: no accurate continuous equivalent: sampled back with c2d the result misses the model by " << miss
+       << " (relative, in its coefficients)";
+    throw std::domain_error(os.str());
+  }
+  return {c, split.delay_s};
+}
+
+TransferFunction d2c(const TransferFunction& sys, const D2cOptions& opt) {
+  DelayedTransferFunction r = d2c_with_delay(sys, opt);
+  if (r.delay_s > 0.0) {
+    const long samples = std::lround(r.delay_s / sys.ts());
+    std::ostringstream os;
+    os << "d2c: " << (samples == 1 ? "a pole" : std::to_string(samples) + " poles") << " at z = 0: a pure delay of "
+       << samples << (samples == 1 ? " sample" : " samples") << " (" << r.delay_s
+       << " s), which a transfer function cannot hold (d2c_with_delay returns it as a dead time)";
+    throw std::domain_error(os.str());
+  }
+  return r.tf;
 }
 
 }  // namespace microrov::lti

@@ -61,6 +61,17 @@ Poly trim_leading(const Poly& p, double rel_tol) {
 
 int degree(const Poly& p) { return static_cast<int>(trim_leading(p).size()) - 1; }
 
+std::size_t roots_at_origin(const Poly& p_in, double rel_tol) {
+  const Poly p = trim_leading(p_in);
+  double scale = 0.0;
+  for (double c : p) scale = std::max(scale, std::abs(c));
+  if (scale == 0.0) return 0;
+  const double tol = rel_tol * scale;
+  std::size_t k = 0;
+  while (k + 1 < p.size() && std::abs(p[p.size() - 1 - k]) <= tol) ++k;
+  return k;
+}
+
 namespace {
 
 // Parlett–Reinsch balancing by powers of two: the eigenvalues are unchanged, their accuracy for

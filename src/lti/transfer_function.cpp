@@ -1,5 +1,6 @@
 #include "microrov/lti/transfer_function.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -154,6 +155,17 @@ bool is_stable(const TransferFunction& sys) {
     if (sys.is_discrete() ? std::abs(p) >= 1.0 : p.real() >= 0.0) return false;
   }
   return true;
+}
+
+double coefficient_mismatch(const TransferFunction& a, const TransferFunction& b) {
+  auto max_abs = [](const Poly& p) {
+    double m = 0.0;
+    for (double c : p) m = std::max(m, std::abs(c));
+    return m;
+  };
+  const Poly diff = polyadd(polymul(a.num(), b.den()), polyscale(polymul(b.num(), a.den()), -1.0));
+  const double scale = std::max(max_abs(a.num()) * max_abs(b.den()), max_abs(b.num()) * max_abs(a.den()));
+  return scale == 0.0 ? 0.0 : max_abs(diff) / scale;
 }
 
 void require_same_ts(const TransferFunction& a, const TransferFunction& b, const char* what) {

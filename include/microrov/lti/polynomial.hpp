@@ -26,6 +26,11 @@ Poly trim_leading(const Poly& p, double rel_tol = 0.0);
 // Degree after trimming exact leading zeros; the zero polynomial has degree 0.
 int degree(const Poly& p);
 
+// Multiplicity of the root at 0: the number of trailing coefficients with |c| <= rel_tol * max|c|
+// (exact z or s factors, and the round-off left where such factors were multiplied out). The
+// leading coefficient is never counted; the zero polynomial has none.
+std::size_t roots_at_origin(const Poly& p, double rel_tol = 0.0);
+
 // Roots via the eigenvalues of the balanced companion matrix (MATLAB's roots).
 // Leading zeros are ignored; trailing zeros give exact roots at 0.
 Roots roots(const Poly& p);

@@ -67,6 +67,12 @@ double dcgain(const TransferFunction& sys);
 // unit circle (discrete).
 bool is_stable(const TransferFunction& sys);
 
+// Relative coefficient mismatch of a = Na/Da and b = Nb/Db (denominators monic):
+// max|Na Db - Nb Da| over the larger of max|Na| max|Db| and max|Nb| max|Da|; 0 when both are zero.
+// A common factor does not count, so a model with a cancelling pole-zero pair (d2c's added state)
+// matches the model without it.
+double coefficient_mismatch(const TransferFunction& a, const TransferFunction& b);
+
 // Throws std::invalid_argument unless both have the same sample time (0 for continuous).
 void require_same_ts(const TransferFunction& a, const TransferFunction& b, const char* what);
 
