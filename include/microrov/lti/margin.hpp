@@ -1,6 +1,7 @@
 // Gain and phase margins of an open loop L (unity negative feedback), as MATLAB's margin and
-// allmargin. Crossings are found exactly as roots of polynomials in w^2 (continuous) or cos(wTs)
-// (discrete), so every crossing is listed and none is missed between grid points; loops with
+// allmargin. Crossings are found exactly as roots of polynomials in w^2, for a discrete loop in
+// its u-plane image (z = (1 + u)/(1 - u), formed with compensated arithmetic so that fast sampling
+// loses no digits), so every crossing is listed and none is missed between grid points; loops with
 // integrators (a PI controller) are handled because nothing is evaluated at w = 0 unless finite.
 #pragma once
 
