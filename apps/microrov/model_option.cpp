@@ -1,5 +1,7 @@
 #include "model_option.hpp"
 
+#include <fmt/core.h>
+
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -43,6 +45,12 @@ lti::TransferFunction from_identified(const std::string& path) {
   if (den.front() == 0.0) throw InputError(path + ": model.continuous.den has a zero leading coefficient");
   lti::TransferFunction g(num, den);
   if (!g.is_proper()) throw InputError(path + ": the identified model is improper");
+  // A dead time (nk > 1, or poles at z = 0) is part of the model: dropping it would change every
+  // margin and response computed from it.
+  if (c->contains("iodelay") && (*c)["iodelay"].is_number() && (*c)["iodelay"].get<double>() != 0.0)
+    throw InputError(path + ": the identified model has a dead time of " + fmt::format("{:g}", (*c)["iodelay"].get<double>()) +
+                     " s (model.continuous.iodelay), which analyze, tune and design cannot represent; identify with nk = 1,"
+                     " or approximate the delay and give --num/--den");
   return g;
 }
 

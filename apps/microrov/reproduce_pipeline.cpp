@@ -1,5 +1,7 @@
 #include "reproduce_pipeline.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -69,6 +71,8 @@ IdentifiedModel identify(const std::string& key, const std::string& title, sysid
   } else {
     try {
       const sysid::ContinuousModel c = sysid::to_continuous(*m.model.poly);
+      if (c.iodelay_s > 0.0) throw std::domain_error("a dead time of " + fmt::format("{:g}", c.iodelay_s) +
+                                                     " s, which the designs cannot represent");
       m.continuous = c.tf;
       if (c.states_added) m.notes.push_back("d2c added states for poles on the negative real axis");
     } catch (const std::domain_error& e) {

@@ -160,10 +160,25 @@ TEST(ToContinuous, InvertsTheZeroOrderHoldOfEq30) {
   neg.a = {1.0, 0.5};
   neg.b = {{0.0, 1.0}};
   EXPECT_TRUE(to_continuous(neg).states_added);
-  // A pole at z = 0 (an FIR model) has no continuous equivalent.
+  // The poles at z = 0 of an FIR model are a moving average, not a delay: no continuous equivalent.
   PolyModel fir = PolyModel::with_orders(Structure::arx, 0, {2}, 0, {}, {1}, 0.1);
   fir.b = {{0.0, 1.0, 0.5}};
   EXPECT_THROW(to_continuous(fir), std::domain_error);
+}
+
+TEST(ToContinuous, APoleAtTheOriginBeyondTheInputDelayIsOneMoreSampleOfDelay) {
+  // arx [1 2 2]: B = {0, 0, b1, b2} reaches one sample further back than A, so G(z) =
+  // z^-2 (b1 z + b2) / (z + a1): (nk - 1) Ts from nk and Ts from the pole at z = 0, before a
+  // biproper first-order model. c2d of it with the dead time gives G back.
+  PolyModel m = PolyModel::with_orders(Structure::arx, 1, {2}, 0, {}, {2}, 0.1);
+  m.a = {1.0, -0.6};
+  m.b = {{0.0, 0.0, 0.5, 0.2}};
+  const ContinuousModel c = to_continuous(m);
+  EXPECT_NEAR(c.iodelay_s, 0.2, 1e-15);
+  EXPECT_EQ(c.tf.order(), 1);
+  EXPECT_FALSE(c.states_added);
+  const lti::TransferFunction back = lti::c2d(lti::DelayedTransferFunction{c.tf, c.iodelay_s}, 0.1);
+  EXPECT_LE(lti::coefficient_mismatch(back, m.input_tf(0)), 1e-12);
 }
 
 TEST(OrderSelection, FindsTheTrueArxOrders) {

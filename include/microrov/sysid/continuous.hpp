@@ -9,14 +9,17 @@ namespace microrov::sysid {
 
 struct ContinuousModel {
   lti::TransferFunction tf{lti::Poly{0.0}, lti::Poly{1.0}};
-  double iodelay_s = 0.0;     // delay beyond the one sample the zero-order hold itself implies
+  double iodelay_s = 0.0;     // dead time after tf: the model's poles at z = 0, k of them k Ts
   bool states_added = false;  // a negative real pole was represented by a complex pair (order + 1)
 };
 
-// d2c(zoh) of G_i = B_i / (A F_i). A delay of nk > 1 samples becomes an input-output delay of
-// (nk - 1) Ts, as MATLAB converts it. Negative real poles are handled as MATLAB does, by adding
-// a state. Throws std::domain_error (from lti::d2c) for a pole at z = 0, which has no continuous
-// equivalent.
+// d2c(zoh) of G_i = B_i / (A F_i), as MATLAB's d2c of an idpoly's channel: nk > 1 samples of delay
+// become a dead time of (nk - 1) Ts (the hold accounts for one sample), and G_i's poles at z = 0
+// beyond them (nb = na + nf + 1: B reaches one sample further back than A F) a further Ts
+// (lti::extract_delay). Negative real poles are handled as MATLAB does, by adding a state.
+// Throws std::domain_error with the reason when the poles at z = 0 are not a delay
+// (nb > na + nf + 1, e.g. an FIR model) or d2c has no accurate answer. c2d of tf with the delay
+// gives G_i back.
 ContinuousModel to_continuous(const PolyModel& m, std::size_t input = 0);
 
 }  // namespace microrov::sysid
