@@ -7,5 +7,22 @@ add_library(microrov_tune
   problem.cpp)
 add_library(microrov::tune ALIAS microrov_tune)
 target_include_directories(microrov_tune PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(microrov_tune PUBLIC microrov::lti microrov::vehicle microrov::control Pagmo::pagmo Threads::Threads)
+# pagmo from its static archive where there is one: the shared libpagmo builds the data of all its
+# benchmark problems (CEC 2006-2014 tables) in static constructors, copying megabytes before
+# main on every start of every program that links it (70 ms of `microrov --version`'s 90 ms).
+# The archive links only the objects the algorithms use. It needs TBB, which the shared library
+# brought along.
+find_library(MICROROV_PAGMO_ARCHIVE NAMES libpagmo.a)
+if(MICROROV_PAGMO_ARCHIVE)
+  find_package(TBB REQUIRED CONFIG)
+  add_library(pagmo_static INTERFACE)
+  get_target_property(pagmo_includes Pagmo::pagmo INTERFACE_INCLUDE_DIRECTORIES)
+  get_target_property(pagmo_links Pagmo::pagmo INTERFACE_LINK_LIBRARIES)
+  target_include_directories(pagmo_static SYSTEM INTERFACE ${pagmo_includes})
+  target_link_libraries(pagmo_static INTERFACE ${MICROROV_PAGMO_ARCHIVE} ${pagmo_links} TBB::tbb)
+  set(pagmo_target pagmo_static)
+else()
+  set(pagmo_target Pagmo::pagmo)
+endif()
+target_link_libraries(microrov_tune PUBLIC microrov::lti microrov::vehicle microrov::control ${pagmo_target} Threads::Threads)
 microrov_warnings(microrov_tune)
