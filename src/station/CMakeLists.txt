@@ -21,10 +21,19 @@ microrov_warnings(microrov_station)
 # The dashboard: cpp-httplib (Debian builds it as a library, with TLS and compression switched on,
 # so its compile definitions come from pkg-config) and its page, served from the build tree with
 # uPlot, which the build installs from npm (station/web/package.json, pinned by its lock file).
+# The server is a module the station loads when it serves the dashboard: httplib brings OpenSSL,
+# brotli and zlib, about 6 ms of loading on every start of every program linking the station
+# (the CLI's --version included) otherwise.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
+add_library(microrov_dashboard_http MODULE dashboard_http.cpp)
+target_include_directories(microrov_dashboard_http PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(microrov_dashboard_http PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+microrov_warnings(microrov_dashboard_http)
 target_sources(microrov_station PRIVATE dashboard.cpp)
-target_link_libraries(microrov_station PRIVATE PkgConfig::HTTPLIB)
+target_link_libraries(microrov_station PRIVATE ${CMAKE_DL_LIBS})
+add_dependencies(microrov_station microrov_dashboard_http)
+target_compile_definitions(microrov_station PRIVATE MICROROV_DASHBOARD_MODULE="$<TARGET_FILE:microrov_dashboard_http>")
 set(assets ${CMAKE_BINARY_DIR}/station/web)
 foreach(f index.html dashboard.js dashboard.css)
   configure_file(web/${f} ${assets}/${f} COPYONLY)
