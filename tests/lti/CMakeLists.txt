@@ -5,6 +5,7 @@ add_executable(lti_tests
   paper_loops_test.cpp
   polynomial_test.cpp
   rlocus_test.cpp
+  robustness_test.cpp
   step_info_test.cpp
   time_response_test.cpp
   transfer_function_test.cpp)
