@@ -249,16 +249,6 @@ Results run_pipeline(const ReproduceSettings& s, const Progress& progress) {
   }
   r.timings_s["design"] = seconds_since(t0);
 
-  // Verification on the nonlinear coupled vehicle with the primary mode's gains.
-  t0 = Clock::now();
-  progress("verification: Scenarios I and II on the nonlinear vehicle", 0.85);
-  const ModeResults& pm = r.modes.front();
-  const vehicle::PiGains h_mprl{pm.heave.loops[0].kp, pm.heave.loops[0].ki}, y_mprl{pm.yaw.loops[0].kp, pm.yaw.loops[0].ki};
-  const vehicle::PiGains h_mpa{pm.heave.loops[1].kp, pm.heave.loops[1].ki}, y_mpa{pm.yaw.loops[1].kp, pm.yaw.loops[1].ki};
-  for (int sc : {1, 2}) {
-    r.scenarios.push_back(fly("MPRL", sc, h_mprl, y_mprl, 0.0, s));
-    r.scenarios.push_back(fly("MPA", sc, h_mpa, y_mpa, 0.0, s));
-  }
   // Beyond the paper: cancel the vertical thruster's yaw torque with the ratio of the coupling
   // and yaw models' static gains (both are heading per thrust command through the same yaw dynamics).
   const IdentifiedModel* gc = find_identified(r, "coupling_tf");
@@ -271,6 +261,19 @@ Results run_pipeline(const ReproduceSettings& s, const Progress& progress) {
     r.feed_forward_source = "paper's eq 17 over eq 29, at s = 0";
   }
   if (!std::isfinite(r.feed_forward)) throw std::runtime_error("feed-forward: the models' static gains are not finite");
+
+  if (!s.verify) return r;
+
+  // Verification on the nonlinear coupled vehicle with the primary mode's gains.
+  t0 = Clock::now();
+  progress("verification: Scenarios I and II on the nonlinear vehicle", 0.85);
+  const ModeResults& pm = r.modes.front();
+  const vehicle::PiGains h_mprl{pm.heave.loops[0].kp, pm.heave.loops[0].ki}, y_mprl{pm.yaw.loops[0].kp, pm.yaw.loops[0].ki};
+  const vehicle::PiGains h_mpa{pm.heave.loops[1].kp, pm.heave.loops[1].ki}, y_mpa{pm.yaw.loops[1].kp, pm.yaw.loops[1].ki};
+  for (int sc : {1, 2}) {
+    r.scenarios.push_back(fly("MPRL", sc, h_mprl, y_mprl, 0.0, s));
+    r.scenarios.push_back(fly("MPA", sc, h_mpa, y_mpa, 0.0, s));
+  }
   r.scenarios.push_back(fly("MPA + feed-forward", 1, h_mpa, y_mpa, r.feed_forward, s));
   r.timings_s["verification"] = seconds_since(t0);
   return r;

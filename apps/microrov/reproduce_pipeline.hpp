@@ -31,6 +31,7 @@ struct ReproduceSettings {
   std::size_t decimate = 10;    // 50 Hz records -> 5 Hz identification data
   unsigned mprl_steps = 60;     // MPRL grid per axis
   bool figures = true;
+  bool verify = true;           // fly Scenarios I and II (false: models, gains and feed-forward only)
 };
 
 // One identified model with its validation.

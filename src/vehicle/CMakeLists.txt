@@ -7,6 +7,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${vehicle_toml})
 add_library(microrov_vehicle
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_config.cpp
   config.cpp
+  coupled_loop.cpp
   dynamics.cpp
   linear_plant.cpp
   linearize.cpp

@@ -1,5 +1,6 @@
 add_executable(vehicle_tests
   calibration_test.cpp
+  coupled_loop_test.cpp
   config_test.cpp
   dynamics_test.cpp
   scenario_metrics_test.cpp
