@@ -13,3 +13,7 @@ microrov_warnings(tune_bench)
 add_executable(sysid_bench sysid_bench.cpp)
 target_link_libraries(sysid_bench PRIVATE microrov::sysid microrov::excitation benchmark::benchmark)
 microrov_warnings(sysid_bench)
+
+add_executable(robust_bench robust_bench.cpp)
+target_link_libraries(robust_bench PRIVATE microrov::lti microrov::vehicle benchmark::benchmark)
+microrov_warnings(robust_bench)

@@ -12,6 +12,7 @@ add_library(microrov_lti
   mu.cpp
   pid.cpp
   polynomial.cpp
+  response_evaluator.cpp
   rlocus.cpp
   robustness.cpp
   state_space.cpp

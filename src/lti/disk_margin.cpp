@@ -70,9 +70,8 @@ DiskMargin diskmargin_from_sensitivity(const StateSpace& sensitivity, double ske
 DiskMargin diskmargin(const TransferFunction& loop, double skew) {
   // S = den / (den + num): proper whenever L is (and for some improper L too).
   const Poly closed = polyadd(loop.den(), loop.num());
-  const TransferFunction s = make_tf_trimmed(loop.den(), closed, loop.ts());
-  if (!is_stable(s)) return disk_margin_of(0.0, skew);
-  return diskmargin_from_sensitivity(tf2ss(s), skew);
+  // (hinfnorm refuses an unstable S: alpha 0.)
+  return diskmargin_from_sensitivity(tf2ss(make_tf_trimmed(loop.den(), closed, loop.ts())), skew);
 }
 
 }  // namespace microrov::lti

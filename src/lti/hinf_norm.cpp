@@ -8,6 +8,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "response_evaluator.hpp"
+
 namespace microrov::lti {
 
 namespace {
@@ -20,16 +22,6 @@ double sigma_max_of(const Eigen::MatrixXcd& g) {
   return Eigen::JacobiSVD<Eigen::MatrixXcd>(g).singularValues()(0);
 }
 
-// G(s) = C (sI - A)^-1 B + D at a point s of the continuous domain.
-Eigen::MatrixXcd response_at(const StateSpace& sys, Complex s) {
-  Eigen::MatrixXcd g = sys.d.cast<Complex>();
-  if (sys.order() == 0) return g;
-  Eigen::MatrixXcd m = -sys.a.cast<Complex>();
-  m.diagonal().array() += s;
-  g += sys.c.cast<Complex>() * m.partialPivLu().solve(sys.b.cast<Complex>());
-  return g;
-}
-
 // Poles on the imaginary axis, to round-off: the peak gain is infinite.
 bool has_axis_pole(const Eigen::VectorXcd& poles, double scale) {
   for (const Complex& p : poles)
@@ -37,18 +29,22 @@ bool has_axis_pole(const Eigen::VectorXcd& poles, double scale) {
   return false;
 }
 
-// The continuous-time iteration: value and frequency of sup_w sigma_max(G(jw)).
-PeakGain peak_gain_continuous(const StateSpace& sys, double tol) {
+Eigen::VectorXcd eigenvalues(const Eigen::MatrixXd& a) {
+  if (a.rows() == 0) return {};
+  return Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues();
+}
+
+// The continuous-time iteration: value and frequency of sup_w sigma_max(G(jw)); poles are A's.
+PeakGain peak_gain_continuous(const StateSpace& sys, double tol, const Eigen::VectorXcd& poles) {
   const Eigen::Index n = sys.order();
-  const Eigen::VectorXcd poles = n > 0 ? Eigen::VectorXcd(Eigen::EigenSolver<Eigen::MatrixXd>(sys.a, false).eigenvalues())
-                                       : Eigen::VectorXcd();
+  const detail::ResponseEvaluator g_at(sys);
   const double a_scale = n > 0 ? 1e-3 * (1.0 + sys.a.lpNorm<Eigen::Infinity>()) : 1.0;
   if (has_axis_pole(poles, a_scale)) return {inf, 0.0};
 
   // Seed: DC, infinite frequency, the poles' natural frequencies and a coarse grid spanning them.
   PeakGain best{sigma_max_of(sys.d), inf};
   auto consider = [&](double w) {
-    const double v = sigma_max_of(response_at(sys, Complex(0.0, w)));
+    const double v = sigma_max_of(g_at.at(Complex(0.0, w)));
     if (v > best.value) best = {v, w};
   };
   consider(0.0);
@@ -115,35 +111,40 @@ StateSpace bilinear_to_continuous(const StateSpace& sys) {
   return StateSpace(m * (sys.a - id), std::sqrt(2.0) * mb, std::sqrt(2.0) * sys.c * m, sys.d - sys.c * mb, 0.0);
 }
 
-PeakGain peak_gain(const StateSpace& sys, double tol) {
+namespace {
+PeakGain peak_gain_with_poles(const StateSpace& sys, double tol, const Eigen::VectorXcd& poles) {
   if (!(tol > 0.0 && tol < 0.1)) throw std::invalid_argument("peak_gain: tol must be in (0, 0.1)");
-  if (!sys.is_discrete()) return peak_gain_continuous(sys, tol);
-  if (sys.order() > 0) {
-    const Eigen::VectorXcd poles = Eigen::EigenSolver<Eigen::MatrixXd>(sys.a, false).eigenvalues();
-    for (const Complex& z : poles)
-      if (std::abs(std::abs(z) - 1.0) <= 1e-12) {
-        return {inf, std::abs(std::arg(z)) / sys.ts};
-      }
-  }
-  const PeakGain c = peak_gain_continuous(bilinear_to_continuous(sys), tol);
+  if (!sys.is_discrete()) return peak_gain_continuous(sys, tol, poles);
+  for (const Complex& z : poles)
+    if (std::abs(std::abs(z) - 1.0) <= 1e-12) return {inf, std::abs(std::arg(z)) / sys.ts};
+  const StateSpace c = bilinear_to_continuous(sys);
+  // The poles map as s = (z - 1) / (z + 1).
+  Eigen::VectorXcd cp(poles.size());
+  for (Eigen::Index i = 0; i < poles.size(); ++i) cp(i) = (poles(i) - 1.0) / (poles(i) + 1.0);
+  const PeakGain g = peak_gain_continuous(c, tol, cp);
   // s = j tan(w Ts / 2): w = 2 atan(nu) / Ts, and nu = inf is the Nyquist frequency.
-  return {c.value, 2.0 * std::atan(c.frequency) / sys.ts};
+  return {g.value, 2.0 * std::atan(g.frequency) / sys.ts};
 }
+}  // namespace
+
+PeakGain peak_gain(const StateSpace& sys, double tol) { return peak_gain_with_poles(sys, tol, eigenvalues(sys.a)); }
 
 PeakGain hinfnorm(const StateSpace& sys, double tol) {
-  if (sys.order() > 0) {
-    const Eigen::VectorXcd poles = Eigen::EigenSolver<Eigen::MatrixXd>(sys.a, false).eigenvalues();
-    for (const Complex& p : poles) {
-      const bool unstable = sys.is_discrete() ? std::abs(p) >= 1.0 : p.real() >= 0.0;
-      if (unstable) return {inf, std::numeric_limits<double>::quiet_NaN()};
-    }
+  const Eigen::VectorXcd poles = eigenvalues(sys.a);
+  for (const Complex& p : poles) {
+    const bool unstable = sys.is_discrete() ? std::abs(p) >= 1.0 : p.real() >= 0.0;
+    if (unstable) return {inf, std::numeric_limits<double>::quiet_NaN()};
   }
-  return peak_gain(sys, tol);
+  return peak_gain_with_poles(sys, tol, poles);
 }
 
 Eigen::MatrixXcd freqresp(const StateSpace& sys, double w) {
   const Complex s = sys.is_discrete() ? std::exp(Complex(0.0, w * sys.ts)) : Complex(0.0, w);
-  return response_at(sys, s);
+  Eigen::MatrixXcd g = sys.d.cast<Complex>();
+  if (sys.order() == 0) return g;
+  Eigen::MatrixXcd m = -sys.a.cast<Complex>();
+  m.diagonal().array() += s;
+  return g + sys.c.cast<Complex>() * m.partialPivLu().solve(sys.b.cast<Complex>());
 }
 
 std::vector<Eigen::VectorXd> sigma(const StateSpace& sys, const std::vector<double>& w) {

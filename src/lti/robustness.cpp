@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "microrov/lti/mu.hpp"
+#include "response_evaluator.hpp"
 
 namespace microrov::lti {
 
@@ -20,10 +21,10 @@ StateSpace channel(const StateSpace& s, Eigen::Index i) {
 
 // mu's upper bound of M(w) = S(jw) + shift I along the continuous frequency axis (w = inf: D).
 struct MuAt {
-  const StateSpace& s;
+  detail::ResponseEvaluator s;
   double shift;
   MuBound operator()(double w) const {
-    Eigen::MatrixXcd m = std::isinf(w) ? Eigen::MatrixXcd(s.d.cast<Complex>()) : freqresp(s, w);
+    Eigen::MatrixXcd m = s.at_frequency(w);
     m.diagonal().array() += shift;
     return mu_diagonal(m);
   }
@@ -62,8 +63,8 @@ StateSpace scaled(const StateSpace& s, const Eigen::VectorXd& d, double shift) {
 
 MultiloopMargin multiloop_continuous(const StateSpace& s, double skew) {
   const double shift = 0.5 * (skew - 1.0);
-  const MuAt mu_at{s, shift};
-  // Seed: DC, infinite frequency, the closed-loop poles' frequencies and a grid 40 points per decade
+  const MuAt mu_at{detail::ResponseEvaluator(s), shift};
+  // Seed: DC, infinite frequency, the closed-loop poles' frequencies and a grid 20 points per decade
   // spanning them two decades either side.
   std::vector<double> grid{0.0};
   const Eigen::VectorXcd poles = s.order() > 0 ? Eigen::VectorXcd(Eigen::EigenSolver<Eigen::MatrixXd>(s.a, false).eigenvalues()) : Eigen::VectorXcd();
@@ -75,7 +76,7 @@ MultiloopMargin multiloop_continuous(const StateSpace& s, double skew) {
   }
   if (hi == 0.0) lo = hi = 1.0;
   const double l0 = std::floor(std::log10(lo)) - 2.0, l1 = std::ceil(std::log10(hi)) + 2.0;
-  const int n = std::min(600, static_cast<int>(40.0 * (l1 - l0)));
+  const int n = std::min(300, static_cast<int>(20.0 * (l1 - l0)));
   for (int i = 0; i <= n; ++i) grid.push_back(std::pow(10.0, l0 + (l1 - l0) * i / n));
   std::sort(grid.begin(), grid.end());
   grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
