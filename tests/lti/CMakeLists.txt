@@ -2,6 +2,7 @@ add_executable(lti_tests
   discretize_test.cpp
   interconnect_test.cpp
   margin_test.cpp
+  paper_claims_test.cpp
   paper_loops_test.cpp
   polynomial_test.cpp
   rlocus_test.cpp
