@@ -3,8 +3,6 @@
 #include <stdexcept>
 #include <string>
 
-#include <Eigen/Eigenvalues>
-
 #include "microrov/lti/transfer_matrix.hpp"
 
 namespace microrov::lti {
@@ -41,10 +39,10 @@ FeedbackLoop feedback_loop(const StateSpace& plant, const StateSpace& controller
   cu.leftCols(controller.order()) = controller.c;
   cu += controller.d * so.c;
   StateSpace ks(so.a, so.b, cu, controller.d * so.d, so.ts);
-  Eigen::VectorXcd poles = so.order() > 0 ? Eigen::VectorXcd(Eigen::EigenSolver<Eigen::MatrixXd>(so.a, false).eigenvalues()) : Eigen::VectorXcd();
+  Eigen::VectorXcd ps = poles(so);
   bool stable = true;
-  for (const Complex& p : poles) stable = stable && (so.is_discrete() ? std::abs(p) < 1.0 : p.real() < 0.0);
-  return FeedbackLoop{si, so, std::move(to), std::move(ks), std::move(poles), stable};
+  for (const Complex& p : ps) stable = stable && (so.is_discrete() ? std::abs(p) < 1.0 : p.real() < 0.0);
+  return FeedbackLoop{si, so, std::move(to), std::move(ks), std::move(ps), stable};
 }
 
 }  // namespace microrov::lti

@@ -29,15 +29,10 @@ bool has_axis_pole(const Eigen::VectorXcd& poles, double scale) {
   return false;
 }
 
-Eigen::VectorXcd eigenvalues(const Eigen::MatrixXd& a) {
-  if (a.rows() == 0) return {};
-  return Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues();
-}
-
 // The continuous-time iteration: value and frequency of sup_w sigma_max(G(jw)); poles are A's.
 PeakGain peak_gain_continuous(const StateSpace& sys, double tol, const Eigen::VectorXcd& poles) {
   const Eigen::Index n = sys.order();
-  const detail::ResponseEvaluator g_at(sys);
+  detail::ResponseEvaluator g_at(sys);
   const double a_scale = n > 0 ? 1e-3 * (1.0 + sys.a.lpNorm<Eigen::Infinity>()) : 1.0;
   if (has_axis_pole(poles, a_scale)) return {inf, 0.0};
 
@@ -46,6 +41,7 @@ PeakGain peak_gain_continuous(const StateSpace& sys, double tol, const Eigen::Ve
   auto consider = [&](double w) {
     const double v = sigma_max_of(g_at.at(Complex(0.0, w)));
     if (v > best.value) best = {v, w};
+    return v;
   };
   consider(0.0);
   double w_lo = inf, w_hi = 0.0;
@@ -55,12 +51,38 @@ PeakGain peak_gain_continuous(const StateSpace& sys, double tol, const Eigen::Ve
     if (p.imag() != 0.0) consider(std::abs(p.imag()));
     if (wn > 0.0) w_lo = std::min(w_lo, wn), w_hi = std::max(w_hi, wn);
   }
+  double step = std::log(10.0) / 8.0;  // the grid's spacing in ln w
   if (w_hi > 0.0) {
     const double lo = std::log10(w_lo) - 1.0, hi = std::log10(w_hi) + 1.0;
     constexpr int k = 24;
     for (int i = 0; i <= k; ++i) consider(std::pow(10.0, lo + (hi - lo) * i / k));
+    step = std::log(10.0) * (hi - lo) / k;
   }
   if (n == 0 || best.value == 0.0) return best;
+  // Polish the best seed by parabolic steps in ln w: a smooth peak is found to round-off in a few
+  // evaluations, and then a single Hamiltonian usually confirms it.
+  if (best.frequency > 0.0 && std::isfinite(best.frequency)) {
+    auto value = [&](double x) { return consider(std::exp(x)); };
+    double x1 = std::log(best.frequency), f1 = best.value;
+    double x0 = x1 - step, x2 = x1 + step, f0 = value(x0), f2 = value(x2);
+    for (int it = 0; it < 12 && f1 >= f0 && f1 >= f2; ++it) {
+      const double num = (x1 - x0) * (x1 - x0) * (f1 - f2) - (x1 - x2) * (x1 - x2) * (f1 - f0);
+      const double den = (x1 - x0) * (f1 - f2) - (x1 - x2) * (f1 - f0);
+      if (den == 0.0) break;
+      const double x = x1 - 0.5 * num / den;
+      if (!(x > x0 && x < x2) || std::abs(x - x1) < 1e-9 * std::max(1.0, std::abs(x1))) break;
+      const double fx = value(x);
+      if (fx > f1) {
+        if (x < x1) x2 = x1, f2 = f1;
+        else x0 = x1, f0 = f1;
+        x1 = x, f1 = fx;
+      } else if (x < x1) {
+        x0 = x, f0 = fx;
+      } else {
+        x2 = x, f2 = fx;
+      }
+    }
+  }
 
   const Eigen::Index p = sys.inputs(), q = sys.outputs();
   const Eigen::MatrixXd& a = sys.a;
@@ -127,15 +149,13 @@ PeakGain peak_gain_with_poles(const StateSpace& sys, double tol, const Eigen::Ve
 }
 }  // namespace
 
-PeakGain peak_gain(const StateSpace& sys, double tol) { return peak_gain_with_poles(sys, tol, eigenvalues(sys.a)); }
+PeakGain peak_gain(const StateSpace& sys, double tol) { return peak_gain_with_poles(sys, tol, poles(sys)); }
 
 PeakGain hinfnorm(const StateSpace& sys, double tol) {
-  const Eigen::VectorXcd poles = eigenvalues(sys.a);
-  for (const Complex& p : poles) {
-    const bool unstable = sys.is_discrete() ? std::abs(p) >= 1.0 : p.real() >= 0.0;
-    if (unstable) return {inf, std::numeric_limits<double>::quiet_NaN()};
-  }
-  return peak_gain_with_poles(sys, tol, poles);
+  const Eigen::VectorXcd ps = poles(sys);
+  for (const Complex& p : ps)
+    if (sys.is_discrete() ? !(std::abs(p) < 1.0) : !(p.real() < 0.0)) return {inf, std::numeric_limits<double>::quiet_NaN()};
+  return peak_gain_with_poles(sys, tol, ps);
 }
 
 Eigen::MatrixXcd freqresp(const StateSpace& sys, double w) {

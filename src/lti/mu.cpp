@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <stdexcept>
 
 namespace microrov::lti {
@@ -90,7 +91,12 @@ MuBound mu_diagonal(const Eigen::MatrixXcd& m) {
   } else {
     out = mu_general(m);
   }
-  out.lower = Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(m, false).eigenvalues().cwiseAbs().maxCoeff();
+  if (m.rows() == 2) {  // eigenvalues (tr +/- sqrt(tr^2 - 4 det)) / 2
+    const std::complex<double> tr = m(0, 0) + m(1, 1), root = std::sqrt(tr * tr - 4.0 * (m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0)));
+    out.lower = 0.5 * std::max(std::abs(tr + root), std::abs(tr - root));
+  } else {
+    out.lower = Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(m, false).eigenvalues().cwiseAbs().maxCoeff();
+  }
   out.lower = std::min(out.lower, out.upper);
   return out;
 }

@@ -14,14 +14,16 @@ class ResponseEvaluator {
  public:
   explicit ResponseEvaluator(const StateSpace& sys);
 
-  // G at a point s of the continuous domain (the caller maps discrete models).
-  Eigen::MatrixXcd at(Complex s) const;
+  // G at a point s of the continuous domain (the caller maps discrete models). Not thread-safe:
+  // the elimination works in buffers of the evaluator.
+  const Eigen::MatrixXcd& at(Complex s);
   // G(jw), or the feed-through D when w is infinite.
-  Eigen::MatrixXcd at_frequency(double w) const;
+  const Eigen::MatrixXcd& at_frequency(double w);
 
  private:
   Eigen::MatrixXd h_;
   Eigen::MatrixXcd qb_, cq_, d_;
+  Eigen::MatrixXcd m_, x_, g_;  // work space
 };
 
 }  // namespace microrov::lti::detail

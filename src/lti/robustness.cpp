@@ -4,8 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Eigenvalues>
-
 #include "microrov/lti/mu.hpp"
 #include "response_evaluator.hpp"
 
@@ -21,7 +19,7 @@ StateSpace channel(const StateSpace& s, Eigen::Index i) {
 
 // mu's upper bound of M(w) = S(jw) + shift I along the continuous frequency axis (w = inf: D).
 struct MuAt {
-  detail::ResponseEvaluator s;
+  mutable detail::ResponseEvaluator s;
   double shift;
   MuBound operator()(double w) const {
     Eigen::MatrixXcd m = s.at_frequency(w);
@@ -35,20 +33,35 @@ struct Peak {
   MuBound mu;
 };
 
-// Golden-section search for the largest mu upper bound on [lo, hi] (log frequency).
-Peak refine(const MuAt& mu_at, double lo, double hi, Peak best) {
-  if (!(lo > 0.0) || !(hi > lo) || std::isinf(hi)) return best;
-  constexpr double phi = 0.6180339887498949;
-  double a = std::log(lo), b = std::log(hi);
+// The largest mu upper bound near a grid maximum w between its neighbours lo and hi: successive
+// parabolic steps in ln w (a peak is found to round-off in a few evaluations), falling back to
+// bisection of the larger half when a step leaves the bracket.
+Peak refine(const MuAt& mu_at, double lo, double w, double hi, Peak best) {
+  if (!(lo > 0.0) || !(hi > w) || !(w > lo) || std::isinf(hi)) return best;
   auto f = [&](double x) {
     const MuBound m = mu_at(std::exp(x));
     if (m.upper > best.mu.upper) best = {std::exp(x), m};
     return m.upper;
   };
-  double x1 = b - phi * (b - a), x2 = a + phi * (b - a), f1 = f(x1), f2 = f(x2);
-  while (b - a > 1e-10 * std::max(1.0, std::abs(a))) {
-    if (f1 >= f2) b = x2, x2 = x1, f2 = f1, x1 = b - phi * (b - a), f1 = f(x1);
-    else a = x1, x1 = x2, f1 = f2, x2 = a + phi * (b - a), f2 = f(x2);
+  double x0 = std::log(lo), x1 = std::log(w), x2 = std::log(hi);
+  double f0 = f(x0), f1 = f(x1), f2 = f(x2);
+  for (int it = 0; it < 30 && x2 - x0 > 1e-10 * std::max(1.0, std::abs(x1)); ++it) {
+    const double num = (x1 - x0) * (x1 - x0) * (f1 - f2) - (x1 - x2) * (x1 - x2) * (f1 - f0);
+    const double den = (x1 - x0) * (f1 - f2) - (x1 - x2) * (f1 - f0);
+    double x = den != 0.0 ? x1 - 0.5 * num / den : x1;
+    if (!(x > x0 && x < x2) || std::abs(x - x1) < 1e-12 * std::max(1.0, std::abs(x1)))
+      x = x1 - x0 > x2 - x1 ? 0.5 * (x0 + x1) : 0.5 * (x1 + x2);
+    const double fx = f(x);
+    if (fx > f1) {
+      if (x < x1) x2 = x1, f2 = f1;
+      else x0 = x1, f0 = f1;
+      x1 = x, f1 = fx;
+    } else if (x < x1) {
+      x0 = x, f0 = fx;
+    } else {
+      x2 = x, f2 = fx;
+    }
+    if (std::abs(fx - f1) <= 1e-14 * f1 && fx <= f1) break;
   }
   return best;
 }
@@ -67,9 +80,9 @@ MultiloopMargin multiloop_continuous(const StateSpace& s, double skew) {
   // Seed: DC, infinite frequency, the closed-loop poles' frequencies and a grid 20 points per decade
   // spanning them two decades either side.
   std::vector<double> grid{0.0};
-  const Eigen::VectorXcd poles = s.order() > 0 ? Eigen::VectorXcd(Eigen::EigenSolver<Eigen::MatrixXd>(s.a, false).eigenvalues()) : Eigen::VectorXcd();
+  const Eigen::VectorXcd ps = poles(s);
   double lo = inf, hi = 0.0;
-  for (const Complex& p : poles) {
+  for (const Complex& p : ps) {
     if (std::abs(p) > 0.0) lo = std::min(lo, std::abs(p)), hi = std::max(hi, std::abs(p));
     grid.push_back(std::abs(p));
     if (p.imag() != 0.0) grid.push_back(std::abs(p.imag()));
@@ -92,8 +105,8 @@ MultiloopMargin multiloop_continuous(const StateSpace& s, double skew) {
   for (std::size_t i = 1; i + 1 < grid.size(); ++i)
     if (values[i] >= values[i - 1] && values[i] >= values[i + 1]) maxima.push_back(i);
   std::sort(maxima.begin(), maxima.end(), [&](std::size_t a, std::size_t b) { return values[a] > values[b]; });
-  if (maxima.size() > 4) maxima.resize(4);
-  for (std::size_t i : maxima) best = refine(mu_at, grid[i - 1], grid[i + 1], best);
+  if (maxima.size() > 3) maxima.resize(3);
+  for (std::size_t i : maxima) best = refine(mu_at, grid[i - 1], grid[i], grid[i + 1], best);
 
   // Certify: no frequency exceeds the peak with the worst frequency's scaling held constant.
   MultiloopMargin out;
@@ -106,7 +119,7 @@ MultiloopMargin multiloop_continuous(const StateSpace& s, double skew) {
     // The constant scaling is exceeded somewhere: look there with the scaling free.
     const MuBound there = mu_at(g.frequency);
     if (there.upper > best.mu.upper) best = {g.frequency, there};
-    if (!std::isinf(g.frequency) && g.frequency > 0.0) best = refine(mu_at, g.frequency / 1.2, g.frequency * 1.2, best);
+    if (!std::isinf(g.frequency) && g.frequency > 0.0) best = refine(mu_at, g.frequency / 1.2, g.frequency, g.frequency * 1.2, best);
   }
   out.mu_upper = best.mu.upper;
   out.mu_lower = best.mu.lower;
@@ -119,8 +132,7 @@ MultiloopMargin multiloop_continuous(const StateSpace& s, double skew) {
 
 MultiloopMargin multiloop_disk_margin(const StateSpace& sensitivity, double skew) {
   if (sensitivity.inputs() != sensitivity.outputs()) throw std::invalid_argument("multiloop disk margin: the sensitivity must be square");
-  const PeakGain stable_check = hinfnorm(sensitivity);
-  if (std::isinf(stable_check.value)) {
+  if (!is_stable(sensitivity)) {
     MultiloopMargin out;
     out.margin = disk_margin_of(0.0, skew);
     out.mu_upper = out.mu_lower = inf;

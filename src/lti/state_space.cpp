@@ -36,6 +36,19 @@ StateSpace::StateSpace(Eigen::MatrixXd a_, Eigen::MatrixXd b_, Eigen::MatrixXd c
   if (!(ts >= 0.0) || !std::isfinite(ts)) throw std::invalid_argument("sample time must be 0 or positive");
 }
 
+Eigen::VectorXcd poles(const StateSpace& sys) {
+  if (sys.order() == 0) return {};
+  Eigen::EigenSolver<Eigen::MatrixXd> es(sys.a, false);
+  if (es.info() != Eigen::Success) throw std::runtime_error("poles: eigenvalue iteration did not converge");
+  return es.eigenvalues();
+}
+
+bool is_stable(const StateSpace& sys) {
+  for (const Complex& p : poles(sys))
+    if (sys.is_discrete() ? !(std::abs(p) < 1.0) : !(p.real() < 0.0)) return false;
+  return true;
+}
+
 StateSpace tf2ss(const TransferFunction& sys) {
   if (!sys.is_proper()) throw std::invalid_argument("tf2ss: model is improper (more zeros than poles)");
   const Poly& den = sys.den();  // monic

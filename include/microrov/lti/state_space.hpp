@@ -21,6 +21,11 @@ struct StateSpace {
   bool is_discrete() const { return ts > 0.0; }
 };
 
+// Eigenvalues of A (MATLAB's pole of a state-space model), and whether they are all in the open
+// left half-plane (continuous) or strictly inside the unit circle (discrete).
+Eigen::VectorXcd poles(const StateSpace& sys);
+bool is_stable(const StateSpace& sys);
+
 // Controllable canonical realisation, the one MATLAB's tf2ss returns. Needs a proper model.
 StateSpace tf2ss(const TransferFunction& sys);
 
