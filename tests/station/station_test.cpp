@@ -237,12 +237,23 @@ class PtyVehicle {
   void run() {
     SimTransport sim({});
     const auto t0 = std::chrono::steady_clock::now();
+    std::vector<std::uint8_t> pending;
     while (!stop_) {
       std::uint8_t buf[512];
       for (ssize_t n; (n = ::read(master_, buf, sizeof buf)) > 0;) sim.send(buf, static_cast<std::size_t>(n));
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const std::vector<std::uint8_t> out = sim.advance(std::max(0.0, wall - sim.now_s()));
-      if (!out.empty() && ::write(master_, out.data(), out.size()) < 0) break;
+      pending.insert(pending.end(), out.begin(), out.end());
+      // The terminal's queue holds a few kB: until the station opens (or reopens) the port and
+      // reads, writes fail with EAGAIN or are partial. Keep what did not fit, as an adapter's
+      // buffer would, instead of giving up (which silenced the vehicle when a loaded machine was
+      // slow to reopen) or dropping bytes mid-frame.
+      while (!pending.empty()) {
+        const ssize_t n = ::write(master_, pending.data(), pending.size());
+        if (n <= 0) break;
+        pending.erase(pending.begin(), pending.begin() + n);
+      }
+      if (pending.size() > (1u << 20)) pending.clear();  // nobody has read for minutes
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
   }
