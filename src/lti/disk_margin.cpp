@@ -42,10 +42,13 @@ DiskMargin disk_margin_of(double alpha, double skew) {
     return m;
   }
   // The real points of the disk, f = (1 + (1 - s) d / 2) / (1 - (1 + s) d / 2) at d = -alpha, +alpha;
-  // past alpha (1 + s) = 2 the disk contains infinite gain, past alpha (1 - s) = 2 zero gain.
+  // past alpha (1 + s) = 2 the disk contains infinite gain, past alpha (1 - s) = 2 zero gain. Within
+  // the peak gain's relative accuracy of 2 (hinf_norm.hpp) the edge counts as reached: alpha = 2
+  // computed as 2 - 4e-16 is gain 0 to inf, not [-319 dB, 319 dB].
+  const double edge = 2.0 * (1.0 - 1e-9);
   const double lo = (2.0 - alpha * (1.0 - skew)) / (2.0 + alpha * (1.0 + skew));
-  m.gain_margin_low = alpha * (1.0 - skew) >= 2.0 ? 0.0 : std::max(0.0, lo);
-  m.gain_margin_high = alpha * (1.0 + skew) >= 2.0 ? inf : (2.0 + alpha * (1.0 - skew)) / (2.0 - alpha * (1.0 + skew));
+  m.gain_margin_low = alpha * (1.0 - skew) >= edge ? 0.0 : std::max(0.0, lo);
+  m.gain_margin_high = alpha * (1.0 + skew) >= edge ? inf : (2.0 + alpha * (1.0 - skew)) / (2.0 - alpha * (1.0 + skew));
   // The unit-circle points f = exp(j phi) inside the disk: d = 2 (f - 1) / ((1 - s) + (1 + s) f) with
   // |d| < alpha, which is cos(phi) >= (4 - a^2 (1 + s^2)) / (4 + a^2 (1 - s^2)). At s = 0 this is
   // phi = 2 atan(alpha / 2).

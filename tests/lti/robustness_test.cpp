@@ -219,6 +219,12 @@ TEST(DiskMargin, GainAndPhaseFollowFromAlphaAndSkew) {
       EXPECT_NEAR(delta(std::polar(1.0, m.phase_margin_deg / deg)), alpha, 1e-12);
     }
   }
+  // alpha = 2 with round-off (1 / ||S - 1/2|| of a loop whose S - 1/2 peaks at exactly 1/2) still
+  // reaches zero and infinite gain.
+  const DiskMargin two = disk_margin_of(2.0 * (1.0 - 2e-16));
+  EXPECT_EQ(two.gain_margin_low, 0.0);
+  EXPECT_TRUE(std::isinf(two.gain_margin_high));
+  EXPECT_TRUE(std::isfinite(disk_margin_of(1.99).gain_margin_high));
   EXPECT_THROW(disk_margin_of(-1.0), std::invalid_argument);
   EXPECT_THROW(diskmargin(TransferFunction({1.0}, {1.0, 1.0}), std::nan("")), std::invalid_argument);
 }
