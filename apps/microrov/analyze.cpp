@@ -16,6 +16,7 @@ namespace {
 struct AnalyzeArgs {
   ModelChoice model;
   std::string pi;
+  std::string skew = "0";
   double horizon = 30.0;
   double settling = 0.02;
   bool json = false;
@@ -65,6 +66,7 @@ std::string fmt_roots(const lti::Roots& r) {
 void run(const AnalyzeArgs& a) {
   if (!(a.horizon > 0.0)) throw InputError("--horizon: must be a positive number of seconds");
   if (!(a.settling > 0.0 && a.settling < 1.0)) throw InputError("--settling: must be a fraction in (0, 1)");
+  const double skew = parse_number(a.skew, "--skew");
   std::string label;
   const lti::TransferFunction plant = resolve_model(a, label);
   std::optional<std::pair<double, double>> gains;
@@ -79,6 +81,7 @@ void run(const AnalyzeArgs& a) {
   lti::StepInfoOptions sopt;
   sopt.settling_threshold = a.settling;
   const lti::LoopAnalysis r = lti::analyze_loop(plant, controller, sopt);
+  const lti::DiskMargin disk = lti::diskmargin(r.open_loop, skew);
   const double dt = plant.is_discrete() ? plant.ts() : 1e-3;
   const std::optional<double> itae =
       r.closed_loop_stable ? std::optional<double>(lti::step_itae(r.closed_loop, a.horizon, dt)) : std::nullopt;
@@ -103,6 +106,8 @@ void run(const AnalyzeArgs& a) {
                            {"wcp", number(r.margins.wcp)},
                            {"gain_margins", gms},
                            {"phase_margins", pms}});
+    j["open_loop"]["disk_margin"] = disk_margin_json(disk);
+    j["open_loop"]["disk_margin"]["skew"] = skew;
     j["closed_loop"] = tf_json(r.closed_loop);
     j["closed_loop"].update({{"poles", complex_list(r.closed_loop_poles)},
                              {"stable", r.closed_loop_stable},
@@ -120,6 +125,12 @@ void run(const AnalyzeArgs& a) {
              r.margins.wcg ? fmt::format(" at {:.4g} rad/s", *r.margins.wcg) : std::string(" (no phase crossover)"));
   fmt::print("             phase margin {} deg{}\n", fmt_value(r.margins.phase_margin_deg),
              r.margins.wcp ? fmt::format(" at {:.4g} rad/s", *r.margins.wcp) : std::string(" (no gain crossover)"));
+  if (disk.frequency)
+    fmt::print("             disk margin  alpha {:.4g}: gain [{}, {}] dB, phase \u00b1{:.4g} deg at {} rad/s{}\n", disk.alpha,
+               fmt_value(disk.gain_margin_low_db()), fmt_value(disk.gain_margin_high_db()), disk.phase_margin_deg,
+               fmt_value(*disk.frequency), skew == 0.0 ? "" : fmt::format(" (skew {:g})", skew));
+  else
+    fmt::print("             disk margin  alpha 0 (the closed loop is unstable)\n");
   fmt::print("\nclosed loop  poles  {}\n", fmt_roots(r.closed_loop_poles));
   fmt::print("             {}\n", r.closed_loop_stable ? "stable" : "UNSTABLE");
   if (r.step.ok()) {
@@ -145,6 +156,7 @@ void add_analyze(CLI::App& app) {
   CLI::Option* den = sub->add_option("--den", args->model.den, "Denominator coefficients, descending powers (\"a0 a1 ...\")");
   sub->add_option("--ts", args->model.ts, "Sample time in seconds for a discrete --num/--den model (0 = continuous)");
   sub->add_option("--pi", args->pi, "PI controller gains KP,KI in the loop (unity feedback)");
+  sub->add_option("--skew", args->skew, "Skew sigma of the disk margin (0: balanced; > 0 favours gain increase)")->default_val("0");
   sub->add_option("--horizon", args->horizon, "ITAE horizon in seconds")->default_val(30.0);
   sub->add_option("--settling", args->settling, "Settling band as a fraction of the peak error")->default_val(0.02);
   sub->add_flag("--json", args->json, "Print one JSON object");

@@ -54,6 +54,13 @@ nlohmann::json model_json(const lti::TransferFunction& g) {
           {"dcgain", number(lti::dcgain(g))}};
 }
 
+nlohmann::json disk_margin_json(const lti::DiskMargin& m) {
+  return {{"alpha", number(m.alpha)},
+          {"gain_margin_db", nlohmann::json::array({number(m.gain_margin_low_db()), number(m.gain_margin_high_db())})},
+          {"phase_margin_deg", number(m.phase_margin_deg)},
+          {"frequency", number(m.frequency)}};
+}
+
 vehicle::PiGains parse_gains(const std::string& text, const std::string& what, vehicle::PiGains fallback) {
   if (text.empty()) return fallback;
   const std::vector<double> k = parse_numbers(text, what);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "microrov/lti/disk_margin.hpp"
 #include "microrov/lti/polynomial.hpp"
 #include "microrov/lti/transfer_function.hpp"
 #include "microrov/vehicle/paper_models.hpp"
@@ -30,5 +31,8 @@ nlohmann::json number(const std::optional<double>& x);  // null when absent
 nlohmann::json complex_list(const lti::Roots& r);      // [[re, im], ...]
 // A continuous model as identify and reproduce write it: num, den, poles, zeros, dcgain.
 nlohmann::json model_json(const lti::TransferFunction& g);
+// A disk margin: {alpha, gain_margin_db: [lo, hi], phase_margin_deg, frequency} (frequency null
+// when the closed loop is unstable, "inf" when the worst case is approached as w grows).
+nlohmann::json disk_margin_json(const lti::DiskMargin& m);
 
 }  // namespace microrov::cli
