@@ -13,7 +13,9 @@ add_executable(microrov
   reproduce_report.cpp
   fil.cpp
   station.cpp
-  survey.cpp)
+  survey.cpp
+  robust.cpp
+  lti_json.cpp)
 target_link_libraries(microrov PRIVATE microrov::lti microrov::sysid microrov::vehicle microrov::tune microrov::report microrov::io microrov::fil microrov::station CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 microrov_warnings(microrov)
 # CLI11, nlohmann-json and Eigen (through lti) are header-heavy: parse them once for all the

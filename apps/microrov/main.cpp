@@ -11,6 +11,7 @@
 #include "fil.hpp"
 #include "identify.hpp"
 #include "reproduce.hpp"
+#include "robust.hpp"
 #include "simulate.hpp"
 #include "station.hpp"
 #include "survey.hpp"
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   microrov::cli::add_fil(app);
   microrov::cli::add_station(app);
   microrov::cli::add_survey(app);
+  microrov::cli::add_robust(app);
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
