@@ -14,6 +14,7 @@
 #include "microrov/sysid/order_selection.hpp"
 #include "microrov/tune/evaluator.hpp"
 #include "microrov/vehicle/config.hpp"
+#include "microrov/vehicle/coupled_loop.hpp"
 #include "microrov/vehicle/paper_models.hpp"
 #include "microrov/vehicle/scenario.hpp"
 #include "microrov/vehicle/simulator.hpp"
@@ -161,6 +162,48 @@ ScenarioRun fly(const std::string& label, int scenario, vehicle::PiGains heave, 
   return r;
 }
 
+AxisRobustness axis_robustness(const LoopRow& l) { return {l.analysis.margins, lti::diskmargin(l.analysis.open_loop)}; }
+
+// The peak of each entry of a MIMO model.
+std::vector<std::vector<lti::PeakGain>> entry_peaks(const lti::StateSpace& g) {
+  std::vector<std::vector<lti::PeakGain>> out(static_cast<std::size_t>(g.outputs()));
+  for (Eigen::Index i = 0; i < g.outputs(); ++i)
+    for (Eigen::Index j = 0; j < g.inputs(); ++j)
+      out[static_cast<std::size_t>(i)].push_back(
+          lti::hinfnorm(lti::StateSpace(g.a, g.b.col(j), g.c.row(i), g.d.block(i, j, 1, 1), g.ts)));
+  return out;
+}
+
+// The mode's controllers on its coupled models: MPRL, MPA, MPA with the feed-forward, and in paper
+// mode the paper's own gains.
+std::vector<RobustnessRow> robustness_rows(const ModeResults& m, const vehicle::CoupledModels& models, const std::string& coupling,
+                                           double ff) {
+  std::vector<RobustnessRow> rows;
+  const lti::StateSpace plant = vehicle::coupled_plant(models);
+  auto add = [&](const std::string& controller, const LoopRow& h, const LoopRow& y, double k) {
+    RobustnessRow row;
+    row.mode = m.mode;
+    row.controller = controller;
+    row.coupling = coupling;
+    row.heave = {h.kp, h.ki};
+    row.yaw = {y.kp, y.ki};
+    row.heave_to_yaw_ff = k;
+    row.heave_loop = axis_robustness(h);
+    row.yaw_loop = axis_robustness(y);
+    const lti::StateSpace controller_ss = vehicle::decentralised_pi(row.heave, row.yaw, k);
+    row.coupled = lti::robustness(plant, controller_ss, 0.0);
+    row.loop = lti::feedback_loop(plant, controller_ss);
+    if (row.loop->stable) row.sensitivity_entries = entry_peaks(row.loop->output_sensitivity);
+    rows.push_back(std::move(row));
+  };
+  add("MPRL", m.heave.loops[0], m.yaw.loops[0], 0.0);
+  add("MPA", m.heave.loops[1], m.yaw.loops[1], 0.0);
+  add("MPA + feed-forward", m.heave.loops[1], m.yaw.loops[1], ff);
+  for (std::size_t i = 2; i < m.heave.loops.size() && i < m.yaw.loops.size(); ++i)
+    add(m.heave.loops[i].controller, m.heave.loops[i], m.yaw.loops[i], 0.0);
+  return rows;
+}
+
 }  // namespace
 
 const IdentifiedModel* find_identified(const Results& r, const std::string& key) {
@@ -261,6 +304,26 @@ Results run_pipeline(const ReproduceSettings& s, const Progress& progress) {
     r.feed_forward_source = "paper's eq 17 over eq 29, at s = 0";
   }
   if (!std::isfinite(r.feed_forward)) throw std::runtime_error("feed-forward: the models' static gains are not finite");
+
+  // Robustness of the coupled heave-yaw loop: disk margins per loop, at the plant input and output,
+  // multiloop, and the sensitivity peaks.
+  t0 = Clock::now();
+  progress("robustness: disk margins and sensitivities of the coupled loop", design_start + design_share);
+  for (const ModeResults& m : r.modes) {
+    if (m.mode == "paper") {
+      for (RobustnessRow& row : robustness_rows(m, vehicle::paper_coupled_models(), "paper's eq 17", r.feed_forward))
+        r.robustness.push_back(std::move(row));
+    } else {
+      const IdentifiedModel* h = find_identified(r, "heave");
+      const IdentifiedModel* y = find_identified(r, "yaw");
+      const IdentifiedModel* c = find_identified(r, "coupling_tf");
+      if (!h->has_continuous || !y->has_continuous || !c->has_continuous) continue;
+      for (RobustnessRow& row : robustness_rows(m, {h->continuous, y->continuous, c->continuous},
+                                                "identified coupling " + c->structure, r.feed_forward))
+        r.robustness.push_back(std::move(row));
+    }
+  }
+  r.timings_s["robustness"] = seconds_since(t0);
 
   if (!s.verify) return r;
 

@@ -1,6 +1,6 @@
 // The paper's workflow end to end on the built-in vehicle (`microrov reproduce`): virtual pool,
-// identification, design, analysis, verification and the heave->yaw feed-forward. Each stage
-// fills a part of Results; the report is written from Results alone.
+// identification, design, analysis, the heave->yaw feed-forward, robustness of the coupled loop
+// and verification. Each stage fills a part of Results; the report is written from Results alone.
 #pragma once
 
 #include <cstdint>
@@ -13,9 +13,11 @@
 #include <nlohmann/json.hpp>
 
 #include "microrov/lti/loop_analysis.hpp"
+#include "microrov/lti/robustness.hpp"
 #include "microrov/sysid/estimate.hpp"
 #include "microrov/tune/campaign.hpp"
 #include "microrov/tune/mprl.hpp"
+#include "microrov/vehicle/paper_models.hpp"
 #include "microrov/vehicle/record.hpp"
 #include "microrov/vehicle/scenario_metrics.hpp"
 
@@ -74,6 +76,27 @@ struct ScenarioRun {
   vehicle::ScenarioMetrics metrics;
 };
 
+// One SISO loop (PI times plant) on its own: the classical margins the paper reads and the disk
+// margin (balanced, skew 0) that covers simultaneous gain and phase variations.
+struct AxisRobustness {
+  lti::Margins classical;
+  lti::DiskMargin disk;
+};
+
+// One controller on one mode's models, analysed as the 2 x 2 heave-yaw loop of
+// vehicle::coupled_plant (the coupling model included) and vehicle::decentralised_pi.
+struct RobustnessRow {
+  std::string mode;        // paper, identified
+  std::string controller;  // "MPRL", "MPA", "MPA + feed-forward" (and the paper's gains in paper mode)
+  std::string coupling;    // which model is psi / u_heave
+  vehicle::PiGains heave{}, yaw{};
+  double heave_to_yaw_ff = 0.0;
+  AxisRobustness heave_loop, yaw_loop;  // each loop alone (the feed-forward does not enter them)
+  lti::LoopRobustness coupled;          // lti::robustness(plant, controller, 0)
+  std::vector<std::vector<lti::PeakGain>> sensitivity_entries;  // peak of |S_o(i, j)|, outputs [z, psi]
+  std::optional<lti::FeedbackLoop> loop;  // the closed loop, for the report's figures
+};
+
 struct Results {
   ReproduceSettings settings;
   std::map<std::string, vehicle::Record> experiments;  // heave_train, heave_valid, yaw_train, yaw_valid
@@ -83,6 +106,7 @@ struct Results {
   std::vector<ScenarioRun> scenarios;
   double feed_forward = 0.0;
   std::string feed_forward_source;
+  std::vector<RobustnessRow> robustness;  // by mode (as modes), then controller
   std::map<std::string, double> timings_s;
 };
 

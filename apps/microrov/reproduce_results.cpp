@@ -115,6 +115,65 @@ json metrics_json(const vehicle::ScenarioMetrics& m) {
           {"saturated_rear_s", m.saturated_rear_s}};
 }
 
+json disk_json(const lti::DiskMargin& m) {
+  return {{"alpha", number(m.alpha)},
+          {"skew", m.skew},
+          {"gain_margin", {number(m.gain_margin_low), number(m.gain_margin_high)}},
+          {"gain_margin_db", {number(m.gain_margin_low_db()), number(m.gain_margin_high_db())}},
+          {"phase_margin_deg", number(m.phase_margin_deg)},
+          {"frequency", number(m.frequency)}};
+}
+
+json peak_json(const lti::PeakGain& p) { return {{"value", number(p.value)}, {"frequency", number(p.frequency)}}; }
+
+json multiloop_json(const lti::MultiloopMargin& m) {
+  return {{"margin", disk_json(m.margin)},
+          {"mu_upper", number(m.mu_upper)},
+          {"mu_lower", number(m.mu_lower)},
+          {"certified", m.certified}};
+}
+
+json robustness_row_json(const RobustnessRow& row) {
+  auto axis = [](const AxisRobustness& a) {
+    return json{{"classical", {{"gain_margin_db", number(a.classical.gain_margin_db)},
+                               {"wcg", number(a.classical.wcg)},
+                               {"phase_margin_deg", number(a.classical.phase_margin_deg)},
+                               {"wcp", number(a.classical.wcp)}}},
+                {"disk", disk_json(a.disk)}};
+  };
+  auto disks = [](const std::vector<lti::DiskMargin>& v) {
+    json a = json::array();
+    for (const lti::DiskMargin& m : v) a.push_back(disk_json(m));
+    return a;
+  };
+  const lti::LoopRobustness& c = row.coupled;
+  json entries = json::array();
+  for (const auto& r : row.sensitivity_entries) {
+    json e = json::array();
+    for (const lti::PeakGain& p : r) e.push_back(peak_json(p));
+    entries.push_back(e);
+  }
+  return {{"mode", row.mode},
+          {"controller", row.controller},
+          {"coupling", row.coupling},
+          {"heave_pi", {{"kp", row.heave.kp}, {"ki", row.heave.ki}}},
+          {"yaw_pi", {{"kp", row.yaw.kp}, {"ki", row.yaw.ki}}},
+          {"heave_to_yaw_ff", row.heave_to_yaw_ff},
+          {"heave_loop", axis(row.heave_loop)},
+          {"yaw_loop", axis(row.yaw_loop)},
+          {"coupled",
+           {{"stable", c.stable},
+            {"poles", complex_list(lti::Roots(c.poles.begin(), c.poles.end()))},
+            {"input_loop_at_a_time", disks(c.input_loop_at_a_time)},
+            {"output_loop_at_a_time", disks(c.output_loop_at_a_time)},
+            {"input_multiloop", multiloop_json(c.input_multiloop)},
+            {"output_multiloop", multiloop_json(c.output_multiloop)},
+            {"sensitivity_peak", peak_json(c.sensitivity_peak)},
+            {"complementary_peak", peak_json(c.complementary_peak)},
+            {"control_peak", peak_json(c.control_peak)},
+            {"output_sensitivity_entry_peaks", entries}}}};
+}
+
 }  // namespace
 
 nlohmann::json results_json(const Results& r) {
@@ -162,6 +221,12 @@ nlohmann::json results_json(const Results& r) {
                   {"file", scenario_file(run)},
                   {"metrics", metrics_json(run.metrics)}});
   }
+  json rob = json::array();
+  for (const RobustnessRow& row : r.robustness) rob.push_back(robustness_row_json(row));
+  j["robustness"] = {{"skew", 0.0},
+                     {"plant", "outputs [z, psi], inputs [u_heave, u_yaw]: [[heave, 0], [coupling, yaw]]"},
+                     {"controller", "u = K (r - y), K = [[C_heave, 0], [ff C_heave, C_yaw]], C = kp + ki / s"},
+                     {"rows", rob}};
   j["verification"] = {{"gains_from", r.primary}, {"sensor_seed", s.seed}, {"runs", sc}};
   // The feed-forward against the same controller without it.
   const ScenarioRun* base = nullptr;
