@@ -4,11 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <filesystem>
 #include <limits>
+#include <numbers>
 
 #include "microrov/control/specs.hpp"
 #include "microrov/lti/frequency_response.hpp"
+#include "microrov/lti/hinf_norm.hpp"
 #include "microrov/lti/time_response.hpp"
 #include "microrov/report/document.hpp"
 #include "microrov/report/figure.hpp"
@@ -358,6 +361,284 @@ std::string poles_text(const lti::TransferFunction& g) {
   return s;
 }
 
+
+// Section 7: robustness of the coupled loop.
+
+double db(double gain) { return 20.0 * std::log10(gain); }
+
+std::vector<const RobustnessRow*> robustness_rows(const Results& r, const std::string& mode) {
+  std::vector<const RobustnessRow*> rows;
+  for (const RobustnessRow& row : r.robustness)
+    if (row.mode == mode) rows.push_back(&row);
+  return rows;
+}
+
+const RobustnessRow* find_row(const Results& r, const std::string& mode, const std::string& controller) {
+  for (const RobustnessRow& row : r.robustness)
+    if (row.mode == mode && row.controller == controller) return &row;
+  return nullptr;
+}
+
+std::string controller_text(const RobustnessRow& row) {
+  return row.heave_to_yaw_ff != 0.0 ? fmt::format("{} (ff {:.4f})", row.controller, row.heave_to_yaw_ff) : row.controller;
+}
+
+std::string classical_text(const lti::Margins& m) {
+  return fmt::format("{} dB / {}°", num(m.gain_margin_db), fixed(m.phase_margin_deg, 1));
+}
+
+// alpha, then the disk's gain (balanced: symmetric in dB) and phase variations.
+std::string disk_text(const lti::DiskMargin& m) {
+  if (!(m.alpha > 0.0)) return "0 (unstable)";
+  return fmt::format("{}; ±{} dB; ±{}°", fixed(m.alpha, 3), fixed(m.gain_margin_high_db(), 2), fixed(m.phase_margin_deg, 1));
+}
+
+// The channel whose loop-at-a-time margin is the least.
+std::string worst_channel_text(const std::vector<lti::DiskMargin>& v, const std::vector<std::string>& names) {
+  if (v.empty()) return "–";
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < v.size(); ++i)
+    if (v[i].alpha < v[k].alpha) k = i;
+  return fmt::format("{} ({})", fixed(v[k].alpha, 3), k < names.size() ? names[k] : std::to_string(k));
+}
+
+std::string peak_text(const lti::PeakGain& p) {
+  return fmt::format("{} ({} dB)", fixed(p.value, 3), std::isfinite(p.value) ? fixed(db(p.value), 2) : num(p.value));
+}
+
+Table robustness_table(const Results& r, const std::string& mode) {
+  Table t;
+  t.caption = "Robustness, " + mode + " models (coupling: " + robustness_rows(r, mode).front()->coupling +
+              "). Disk margins: alpha; the gain (dB) and phase (deg) variations the disk covers simultaneously.";
+  t.header = {"controller",       "classical GM / PM, heave", "classical GM / PM, yaw",     "disk, heave loop alone",
+              "disk, yaw loop alone", "loop-at-a-time input / output (worst channel)", "multiloop, input",
+              "multiloop, output", "Ms", "Mt"};
+  t.align = "llllllllrr";
+  for (const RobustnessRow* row : robustness_rows(r, mode)) {
+    const lti::LoopRobustness& c = row->coupled;
+    t.rows.push_back({controller_text(*row), classical_text(row->heave_loop.classical), classical_text(row->yaw_loop.classical),
+                      disk_text(row->heave_loop.disk), disk_text(row->yaw_loop.disk),
+                      worst_channel_text(c.input_loop_at_a_time, {"u_heave", "u_yaw"}) + " / " +
+                          worst_channel_text(c.output_loop_at_a_time, {"z", "psi"}),
+                      disk_text(c.input_multiloop.margin) + (c.input_multiloop.certified ? "" : " (grid)"),
+                      disk_text(c.output_multiloop.margin) + (c.output_multiloop.certified ? "" : " (grid)"),
+                      peak_text(c.sensitivity_peak), peak_text(c.complementary_peak)});
+  }
+  return t;
+}
+
+// Where the coupling shows: the entries of S_o against its largest singular value.
+Table sensitivity_table(const Results& r) {
+  Table t;
+  t.caption = "Output sensitivity S_o = (I + P K)^-1 of the coupled loop, entry by entry (peaks over frequency): the "
+              "diagonal entries are the SISO loops' sensitivities, the off-diagonal entry is the heading error per "
+              "unit depth command (rad/m)";
+  t.header = {"models", "controller", "|S_o(z, z)| = |S_heave|", "|S_o(psi, psi)| = |S_yaw|", "|S_o(psi, z)|",
+              "Ms = max sigma(S_o)", "Mt", "max sigma(K S_o)"};
+  t.align = "llrrrrrr";
+  for (const RobustnessRow& row : r.robustness) {
+    if (row.sensitivity_entries.size() != 2) continue;
+    const auto& e = row.sensitivity_entries;
+    t.rows.push_back({row.mode, controller_text(row), fixed(e[0][0].value, 3), fixed(e[1][1].value, 3), fixed(e[1][0].value, 3),
+                      fixed(row.coupled.sensitivity_peak.value, 3), fixed(row.coupled.complementary_peak.value, 3),
+                      num(row.coupled.control_peak.value, 4)});
+  }
+  return t;
+}
+
+// A log grid a decade either side of the closed-loop poles' magnitudes.
+std::vector<double> pole_grid(const std::vector<const RobustnessRow*>& rows) {
+  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  for (const RobustnessRow* row : rows)
+    for (const std::complex<double>& p : row->coupled.poles)
+      if (std::abs(p) > 1e-9) lo = std::min(lo, std::abs(p)), hi = std::max(hi, std::abs(p));
+  if (!(hi > 0.0)) lo = 1e-2, hi = 1e2;
+  return lti::logspace(std::floor(std::log10(lo)) - 1.0, std::ceil(std::log10(hi)) + 1.0, 500);
+}
+
+Figure sigma_figure(const std::string& name, const std::vector<const RobustnessRow*>& rows, const std::string& caption) {
+  Figure f = start(name, "Largest singular value of the output sensitivity and complementary sensitivity, " +
+                             rows.front()->mode + " models",
+                   caption);
+  const std::vector<double> w = pole_grid(rows);
+  Panel ps, pt;
+  ps.title = "(a) sigma_max(S_o)";
+  pt.title = "(b) sigma_max(T_o)";
+  ps.xlabel = pt.xlabel = "frequency (rad/s)";
+  ps.ylabel = "sigma_max(S_o) (dB)";
+  pt.ylabel = "sigma_max(T_o) (dB)";
+  ps.log_x = pt.log_x = true;
+  Series ms = line("computed peaks (Ms)", {}, {}, "points"), mt = line("computed peaks (Mt)", {}, {}, "points");
+  auto mark = [&](Series& s, const lti::PeakGain& p) {
+    if (!std::isfinite(p.value)) return;
+    s.x.push_back(std::clamp(std::isnan(p.frequency) ? w.front() : p.frequency, w.front(), w.back()));
+    s.y.push_back(db(p.value));
+  };
+  for (const RobustnessRow* row : rows) {
+    if (!row->loop || !row->loop->stable) continue;
+    const std::vector<Eigen::VectorXd> ss = lti::sigma(row->loop->output_sensitivity, w);
+    const std::vector<Eigen::VectorXd> st = lti::sigma(row->loop->complementary, w);
+    std::vector<double> ys, yt;
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      ys.push_back(db(std::max(ss[i](0), 1e-300)));
+      yt.push_back(db(std::max(st[i](0), 1e-300)));
+    }
+    const std::string style = row->heave_to_yaw_ff != 0.0 ? "dashed" : "lines";
+    ps.series.push_back(line(fmt::format("{}: Ms {:.3f}", row->controller, row->coupled.sensitivity_peak.value), w, ys, style));
+    pt.series.push_back(line(fmt::format("{}: Mt {:.3f}", row->controller, row->coupled.complementary_peak.value), w, yt, style));
+    mark(ms, row->coupled.sensitivity_peak);
+    mark(mt, row->coupled.complementary_peak);
+  }
+  ps.series.push_back(ms);
+  pt.series.push_back(mt);
+  ps.hlines = pt.hlines = {0.0};
+  // Below -40 dB the curves only say that the integrators act; room above the peaks for the key.
+  for (Panel* p : {&ps, &pt}) {
+    double top = 0.0;
+    for (const Series& s : p->series)
+      for (double y : s.y) top = std::max(top, y);
+    p->y_range = std::pair{-40.0, std::ceil(top / 5.0) * 5.0 + 20.0};
+  }
+  f.panels = {ps, pt};
+  f.columns = 2;
+  f.width_px = 1000;
+  f.panel_height_px = 340;
+  return f;
+}
+
+// The boundary of the balanced disk D(alpha, 0) = {(1 + d / 2) / (1 - d / 2) : |d| <= alpha} as
+// (gain variation dB, phase variation deg).
+Series disk_region(const std::string& label, double alpha, const std::string& style) {
+  Series s = line(label, {}, {}, style);
+  if (!(alpha > 0.0) || alpha >= 2.0) return s;  // empty, or unbounded (contains infinite gain)
+  for (int k = 0; k <= 720; ++k) {
+    const std::complex<double> d = std::polar(alpha, 2.0 * std::numbers::pi * k / 720.0);
+    const std::complex<double> f = (1.0 + d / 2.0) / (1.0 - d / 2.0);
+    s.x.push_back(db(std::abs(f)));
+    s.y.push_back(std::arg(f) * 180.0 / std::numbers::pi);
+  }
+  return s;
+}
+
+Figure disk_figure(const std::string& name, const RobustnessRow& row, const std::string& caption) {
+  Figure f = start(name, "Simultaneous gain and phase variations tolerated, " + row.controller + " on the " + row.mode + " models",
+                   caption);
+  Panel p;
+  p.xlabel = "gain variation (dB)";
+  p.ylabel = "phase variation (deg)";
+  const lti::MultiloopMargin& ml = row.coupled.output_multiloop;
+  p.series.push_back(disk_region(fmt::format("heave loop alone: alpha {:.3f}", row.heave_loop.disk.alpha), row.heave_loop.disk.alpha, "lines"));
+  p.series.push_back(disk_region(fmt::format("yaw loop alone: alpha {:.3f}", row.yaw_loop.disk.alpha), row.yaw_loop.disk.alpha, "lines"));
+  p.series.push_back(disk_region(fmt::format("multiloop (both channels at once): alpha {:.3f}", ml.margin.alpha), ml.margin.alpha,
+                                 "dashed"));
+  // The classical margins: phase alone at 0 dB (the gain margins are infinite, off the plot when so).
+  Series pm = line("classical phase margins (heave, yaw)", {}, {}, "points");
+  for (const AxisRobustness* a : {&row.heave_loop, &row.yaw_loop})
+    if (std::isfinite(a->classical.phase_margin_deg)) {
+      pm.x.insert(pm.x.end(), {0.0, 0.0});
+      pm.y.insert(pm.y.end(), {a->classical.phase_margin_deg, -a->classical.phase_margin_deg});
+    }
+  p.series.push_back(pm);
+  // Room above the regions for the key.
+  double top = 1.0;
+  for (const Series& s : p.series)
+    for (double y : s.y) top = std::max(top, std::abs(y));
+  p.y_range = std::pair{-1.1 * top, 1.9 * top};
+  p.hlines = {0.0};
+  p.vlines = {0.0};
+  f.panels = {p};
+  f.panel_height_px = 440;
+  return f;
+}
+
+// The paragraph on the paper's "robust" claim, from the numbers: the facts are checked on every row
+// and any that fails is said.
+std::string robustness_paragraph(const Results& r) {
+  double worst_multi = 0.0, worst_lat = 0.0;
+  int classical_inf = 0, disk_pm_above = 0, rows = 0, loops = 0;
+  double disk_db_lo = std::numeric_limits<double>::infinity(), disk_db_hi = 0.0, pm_gap = -1.0;
+  std::string pm_gap_text;
+  for (const RobustnessRow& row : r.robustness) {
+    ++rows;
+    const double m = std::min(row.heave_loop.disk.alpha, row.yaw_loop.disk.alpha);
+    worst_multi = std::max({worst_multi, std::abs(row.coupled.input_multiloop.margin.alpha - m),
+                            std::abs(row.coupled.output_multiloop.margin.alpha - m)});
+    const double siso[2] = {row.heave_loop.disk.alpha, row.yaw_loop.disk.alpha};
+    for (std::size_t k = 0; k < 2 && k < row.coupled.input_loop_at_a_time.size(); ++k)
+      worst_lat = std::max({worst_lat, std::abs(row.coupled.input_loop_at_a_time[k].alpha - siso[k]),
+                            std::abs(row.coupled.output_loop_at_a_time[k].alpha - siso[k])});
+    if (row.heave_to_yaw_ff != 0.0) continue;  // its loops are MPA's
+    for (const AxisRobustness* a : {&row.heave_loop, &row.yaw_loop}) {
+      ++loops;
+      classical_inf += std::isinf(a->classical.gain_margin_db) ? 1 : 0;
+      disk_pm_above += a->disk.phase_margin_deg > a->classical.phase_margin_deg + 1e-9 ? 1 : 0;
+      if (std::isinf(a->classical.gain_margin_db)) {
+        disk_db_lo = std::min(disk_db_lo, a->disk.gain_margin_high_db());
+        disk_db_hi = std::max(disk_db_hi, a->disk.gain_margin_high_db());
+      }
+      const double gap = a->classical.phase_margin_deg - a->disk.phase_margin_deg;
+      if (gap > pm_gap) pm_gap = gap, pm_gap_text = fmt::format("{} {} loop with {}: ±{:.1f}° against {:.1f}°", row.mode,
+                                                                  a == &row.heave_loop ? "heave" : "yaw", row.controller,
+                                                                  a->disk.phase_margin_deg, a->classical.phase_margin_deg);
+    }
+  }
+  std::string text = fmt::format(
+      "**What \"robust\" amounts to.** The paper gauges robustness by each loop's gain and phase margins alone. Both the "
+      "plant [z/u_h, 0; ψ/u_h, ψ/u_y] and the controller (diagonal PI, u_yaw += ff u_heave) are lower triangular, so "
+      "det(I + L) is the product of the two SISO loops' return differences and the coupling enters neither loop. "
+      "The numbers bear this out on all {} rows: ",
+      rows);
+  text += worst_multi < 1e-6
+              ? fmt::format("the multiloop disk margin, at the plant input and output, equals the smaller SISO disk margin "
+                            "(largest difference {:.1e}), ",
+                            worst_multi)
+              : fmt::format("**but the multiloop disk margin differs from the smaller SISO disk margin by up to {:.3g}**, ",
+                            worst_multi);
+  text += worst_lat < 1e-6 ? fmt::format("each loop-at-a-time margin equals its loop's SISO margin ({:.1e}), ", worst_lat)
+                           : fmt::format("**a loop-at-a-time margin differs from its SISO margin by {:.3g}**, ", worst_lat);
+  text += "so the coupling cannot reduce stability robustness, and neither can the feed-forward (its margin columns repeat MPA's). ";
+  for (const char* mode : {"paper", "identified"}) {
+    const RobustnessRow* mpa = find_row(r, mode, "MPA");
+    const RobustnessRow* ff = find_row(r, mode, "MPA + feed-forward");
+    if (!mpa || !ff || mpa->sensitivity_entries.size() != 2 || ff->sensitivity_entries.size() != 2) continue;
+    const lti::DiskMargin& ml = mpa->coupled.output_multiloop.margin;
+    const bool yaw_worse = mpa->yaw_loop.disk.alpha <= mpa->heave_loop.disk.alpha;
+    text += fmt::format(
+        "On the {} models with the MPA gains the classical margins are {} dB / {:.1f}° (heave) and {} dB / {:.1f}° (yaw); "
+        "the disk margins of the loops alone are α = {:.3f} (±{:.2f} dB, ±{:.1f}°) and α = {:.3f} (±{:.2f} dB, ±{:.1f}°), and "
+        "the coupled loop's multiloop margin is α = {:.3f}: the {} loop's, a simultaneous ±{:.2f} dB and ±{:.1f}° in every "
+        "channel. The coupling shows in performance instead: σ̄(S_o) peaks at Ms = {:.3f} against |S| peaks of {:.3f} "
+        "(heave) and {:.3f} (yaw) for the loops alone, and the off-diagonal |S_o(ψ, z)|, the heading error per unit depth "
+        "command, peaks at {:.3f} rad/m ({:.3f} rad/m with the feed-forward, Ms {:.3f}). ",
+        mode, num(mpa->heave_loop.classical.gain_margin_db), mpa->heave_loop.classical.phase_margin_deg,
+        num(mpa->yaw_loop.classical.gain_margin_db), mpa->yaw_loop.classical.phase_margin_deg, mpa->heave_loop.disk.alpha,
+        mpa->heave_loop.disk.gain_margin_high_db(), mpa->heave_loop.disk.phase_margin_deg, mpa->yaw_loop.disk.alpha,
+        mpa->yaw_loop.disk.gain_margin_high_db(), mpa->yaw_loop.disk.phase_margin_deg, ml.alpha, yaw_worse ? "yaw" : "heave",
+        ml.gain_margin_high_db(), ml.phase_margin_deg, mpa->coupled.sensitivity_peak.value,
+        mpa->sensitivity_entries[0][0].value, mpa->sensitivity_entries[1][1].value, mpa->sensitivity_entries[1][0].value,
+        ff->sensitivity_entries[1][0].value, ff->coupled.sensitivity_peak.value);
+  }
+  if (const RobustnessRow* own = find_row(r, "paper", "paper MPA"))
+    text += fmt::format(
+        "With the paper's own MPA gains on its models (Table 5 as computed: GM {} / {} dB, PM {:.1f}° heave and {:.1f}° "
+        "yaw) the multiloop margin is α = {:.3f}, ±{:.2f} dB with ±{:.1f}°. ",
+        num(own->heave_loop.classical.gain_margin_db), num(own->yaw_loop.classical.gain_margin_db),
+        own->heave_loop.classical.phase_margin_deg, own->yaw_loop.classical.phase_margin_deg,
+        own->coupled.output_multiloop.margin.alpha, own->coupled.output_multiloop.margin.gain_margin_high_db(),
+        own->coupled.output_multiloop.margin.phase_margin_deg);
+  text += fmt::format(
+      "The disk margins are smaller than the classical margins suggest: {} of the {} distinct loops have an infinite "
+      "classical gain margin, yet their disks allow only ±{:.2f} to ±{:.2f} dB once the phase may vary too; ",
+      classical_inf, loops, disk_db_lo, disk_db_hi);
+  text += disk_pm_above == 0
+              ? fmt::format("no disk's phase margin exceeds the classical one (the widest gap: the {}). ", pm_gap_text)
+              : fmt::format("**{} disks' phase margins exceed the classical ones**. ", disk_pm_above);
+  text += "The paper's claim holds in the sense that the coupling does not erode the stability margins, and only in that "
+          "sense: it says nothing about how much heading the heave loop disturbs, which is what Scenario I and the "
+          "feed-forward address.";
+  return text;
+}
+
 }  // namespace
 
 void write_report(const Results& r, const nlohmann::json& j) {
@@ -402,6 +683,19 @@ void write_report(const Results& r, const nlohmann::json& j) {
   figs.push_back(convergence_figure("fig_convergence", pm, "Convergence of MPA and its pagmo peers at equal budgets (2 N T evaluations per run)."));
   figs.push_back(scenario_figure("fig20_scenario1", r, 1, "Scenario I on the nonlinear coupled vehicle (Fig 20), with the feed-forward run."));
   figs.push_back(scenario_figure("fig21_scenario2", r, 2, "Scenario II on the nonlinear coupled vehicle (Fig 21)."));
+  const RobustnessRow* primary_mpa = find_row(r, r.primary, "MPA");
+  std::vector<const RobustnessRow*> primary_rows;
+  for (const char* c : {"MPRL", "MPA", "MPA + feed-forward"})
+    if (const RobustnessRow* row = find_row(r, r.primary, c)) primary_rows.push_back(row);
+  if (!primary_rows.empty())
+    figs.push_back(sigma_figure("fig_robust_sigma", primary_rows,
+                                "Largest singular value of S_o and T_o of the coupled loop over a log grid spanning the "
+                                "closed-loop poles (MPA + feed-forward dashed), with the computed peaks Ms and Mt."));
+  if (primary_mpa)
+    figs.push_back(disk_figure("fig_robust_disks", *primary_mpa,
+                               "Every simultaneous gain and phase variation inside a curve leaves the loop stable: the disk "
+                               "D(alpha, 0) of each loop alone and the multiloop disk (each channel varied independently "
+                               "within it), with the classical phase margins at 0 dB for comparison."));
 
   std::map<std::string, report::FigureFiles> files;
   std::vector<report::FigureFiles> list;
@@ -457,6 +751,13 @@ void write_report(const Results& r, const nlohmann::json& j) {
       t.rows.push_back({"heave -> yaw feed-forward", fmt::format("gain {:.4f}: yaw peak -{:.0f} %, RMS -{:.0f} %",
                                                                  r.feed_forward, j["feed_forward"]["yaw_peak_rad"]["reduction_pct"].get<double>(),
                                                                  j["feed_forward"]["yaw_rms_rad"]["reduction_pct"].get<double>())});
+    for (const ModeResults& m : r.modes)
+      if (const RobustnessRow* row = find_row(r, m.mode, "MPA"))
+        t.rows.push_back({m.mode + " MPA, coupled loop", fmt::format("multiloop disk margin {} (loops alone: heave {:.3f}, yaw {:.3f}); Ms {:.3f}, Mt {:.3f}",
+                                                                     disk_text(row->coupled.output_multiloop.margin),
+                                                                     row->heave_loop.disk.alpha, row->yaw_loop.disk.alpha,
+                                                                     row->coupled.sensitivity_peak.value,
+                                                                     row->coupled.complementary_peak.value)});
     doc.table(t);
   }
 
@@ -579,6 +880,23 @@ void write_report(const Results& r, const nlohmann::json& j) {
         r.feed_forward, r.feed_forward_source, ff["yaw_peak_rad"]["without"].get<double>(), ff["yaw_peak_rad"]["with"].get<double>(),
         ff["yaw_peak_rad"]["reduction_pct"].get<double>(), ff["yaw_rms_rad"]["without"].get<double>(),
         ff["yaw_rms_rad"]["with"].get<double>(), ff["yaw_rms_rad"]["reduction_pct"].get<double>()));
+  }
+
+  doc.heading(2, "7. Robustness: disk margins of the coupled loop");
+  if (!r.robustness.empty()) {
+    doc.paragraph(
+        "The paper's Table 5 margins are those of each SISO loop with the other axis ignored. Here each controller is also "
+        "analysed as the 2 × 2 heave-yaw loop, the coupling model included (outputs [z, ψ], inputs [u_heave, u_yaw]): "
+        "balanced disk margins (skew 0, as MATLAB's `diskmargin`) of each loop alone, loop-at-a-time at the plant input "
+        "and output (one channel perturbed, the other closed), multiloop (both channels perturbed at once, from the μ upper "
+        "bound; \"(grid)\" marks a peak not certified over all frequencies), and the peaks Ms and Mt of the largest "
+        "singular value of S_o and T_o. See docs/robustness.md.");
+    for (const ModeResults& m : r.modes)
+      if (!robustness_rows(r, m.mode).empty()) doc.table(robustness_table(r, m.mode));
+    doc.table(sensitivity_table(r));
+    figure(doc, "fig_robust_sigma");
+    figure(doc, "fig_robust_disks");
+    doc.paragraph(robustness_paragraph(r));
   }
 
   doc.heading(2, "Run");
