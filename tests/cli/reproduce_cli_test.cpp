@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -112,14 +113,15 @@ TEST(ReproduceCli, FilesArePresentAndTheHtmlShowsEveryFigure) {
     if (e.path().extension() == ".gp") figures.insert(e.path().stem().string());
   for (const char* f : {"fig07_tf_fit", "fig08_tf_resid", "fig10_armax_fit", "fig11_armax_resid", "fig13_armax_validation",
                         "fig15_mprl_heave", "fig16_mprl_yaw", "fig18_bode_heave", "fig19_bode_yaw", "fig_convergence",
-                        "fig_steps_identified", "fig_steps_paper", "fig20_scenario1", "fig21_scenario2"})
+                        "fig_steps_identified", "fig_steps_paper", "fig20_scenario1", "fig21_scenario2", "fig_robust_sigma",
+                        "fig_robust_disks"})
     EXPECT_TRUE(figures.count(f)) << f;
   const std::string md = slurp(dir + "/report.md");
   for (const std::string& f : figures) {
     for (const char* ext : {".svg", ".png", ".dat"}) EXPECT_GT(fs::file_size(dir + "/figures/" + f + ext), 200u) << f << ext;
     EXPECT_NE(md.find("figures/" + f + ".svg"), std::string::npos) << f;
   }
-  for (const char* heading : {"Table 4, heave", "Table 5, yaw", "Scenario", "feed-forward"})
+  for (const char* heading : {"Table 4, heave", "Table 5, yaw", "Scenario", "feed-forward", "## 7. Robustness"})
     EXPECT_NE(md.find(heading), std::string::npos) << heading;
 
   // Rendered by a browser: every embedded figure decodes (the report counts them on load).
@@ -135,6 +137,58 @@ TEST(ReproduceCli, FilesArePresentAndTheHtmlShowsEveryFigure) {
   ASSERT_NE(slash, std::string::npos) << count;
   EXPECT_EQ(count.substr(0, slash), count.substr(slash + 1)) << "figures missing in the rendered report: " << count;
   EXPECT_EQ(std::stoul(count.substr(slash + 1)), figures.size());
+}
+
+// A number of results.json: infinities are "inf".
+double value(const json& x) {
+  if (x.is_string()) return x == "inf" ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+  return x.get<double>();
+}
+
+TEST(ReproduceCli, RobustnessOfTheCoupledLoopIsReportedForEveryModeAndController) {
+  const json& r = reduced_run().results;
+  ASSERT_TRUE(r.contains("robustness"));
+  EXPECT_EQ(r["robustness"]["skew"].get<double>(), 0.0);
+  const json& rows = r["robustness"]["rows"];
+  for (const char* mode : {"identified", "paper"}) {
+    for (const char* controller : {"MPRL", "MPA", "MPA + feed-forward"}) {
+      const json* found = nullptr;
+      for (const json& row : rows)
+        if (row["mode"] == mode && row["controller"] == controller) found = &row;
+      ASSERT_NE(found, nullptr) << mode << " " << controller;
+      const json& row = *found;
+      const std::string what = std::string(mode) + " " + controller;
+      EXPECT_EQ(row["heave_to_yaw_ff"].get<double>(),
+                std::string(controller) == "MPA + feed-forward" ? r["feed_forward"]["gain"].get<double>() : 0.0)
+          << what;
+      const json& c = row["coupled"];
+      ASSERT_TRUE(c["stable"].get<bool>()) << what;
+      const double heave = value(row["heave_loop"]["disk"]["alpha"]), yaw = value(row["yaw_loop"]["disk"]["alpha"]);
+      ASSERT_GT(std::min(heave, yaw), 0.0) << what;
+      for (const char* at : {"input", "output"}) {
+        // Plant and controller are lower triangular: the multiloop margin is the worse loop's.
+        const double multi = value(c[std::string(at) + "_multiloop"]["margin"]["alpha"]);
+        EXPECT_NEAR(multi, std::min(heave, yaw), 1e-6) << what << " " << at;
+        const json& lat = c[std::string(at) + "_loop_at_a_time"];
+        ASSERT_EQ(lat.size(), 2u) << what << " " << at;
+        for (const json& channel : lat) EXPECT_LE(multi, value(channel["alpha"]) + 1e-9) << what << " " << at;
+      }
+      EXPECT_GE(value(c["sensitivity_peak"]["value"]), 1.0) << what;
+      EXPECT_TRUE(row["heave_loop"]["classical"]["phase_margin_deg"].is_number()) << what;
+    }
+  }
+  // The paper's loops have an infinite classical gain margin; their disks bound the gain to a few dB.
+  for (const json& row : rows)
+    if (row["mode"] == "paper") {
+      EXPECT_EQ(row["heave_loop"]["classical"]["gain_margin_db"], "inf") << row["controller"];
+      EXPECT_LT(value(row["heave_loop"]["disk"]["gain_margin_db"][1]), 20.0) << row["controller"];
+    }
+  EXPECT_TRUE(r["timings_s"].contains("robustness"));
+  const std::string md = slurp(reduced_run().dir + "/report.md");
+  EXPECT_NE(md.find("## 7. Robustness"), std::string::npos);
+  EXPECT_LT(md.find("## 6. Beyond the paper"), md.find("## 7. Robustness"));
+  for (const char* f : {"fig_robust_sigma", "fig_robust_disks"})
+    EXPECT_GT(fs::file_size(reduced_run().dir + "/figures/" + f + ".svg"), 200u) << f;
 }
 
 TEST(ReproduceCli, OneSeedGivesOneResultsJsonApartFromTimings) {
@@ -158,6 +212,7 @@ TEST(ReproduceCli, PaperModeAndBadInput) {
   EXPECT_FALSE(j["design"].contains("identified"));
   EXPECT_TRUE(j["identification"].empty());
   EXPECT_EQ(j["design"]["paper"]["heave"]["campaigns"].size(), 1u);
+  EXPECT_EQ(j["robustness"]["rows"].size(), 5u);  // MPRL, MPA, MPA + feed-forward and the paper's two
   fs::remove_all(dir);
   const auto bad = run_cli("reproduce --models pool --out " + dir);
   EXPECT_EQ(bad.exit_code, 2);
