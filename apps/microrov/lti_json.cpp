@@ -13,6 +13,7 @@
 #include <fmt/core.h>
 
 #include "cli_support.hpp"
+#include "microrov/lti/minreal.hpp"
 #include "microrov/lti/transfer_matrix.hpp"
 
 namespace microrov::cli {
@@ -137,7 +138,7 @@ lti::StateSpace transfer_matrix(const json& j, std::optional<double> ts, const W
     }
     g.push_back(std::move(entries));
   }
-  return minimal_realization(lti::realize(g));
+  return lti::minreal(lti::realize(g));
 }
 
 // A continuous PI per channel, u_i = kp_i e_i + ki_i int e_i: an integrator only where ki_i != 0.
@@ -167,34 +168,6 @@ lti::StateSpace diagonal_pi(const json& pi, json& gains, const Where& w) {
   return lti::StateSpace(a, b, c, d, 0.0);
 }
 
-// Orthonormal basis of the columns of m whose singular values exceed tol.
-Eigen::MatrixXd orth(const Eigen::MatrixXd& m, double tol) {
-  if (m.rows() == 0 || m.cols() == 0) return Eigen::MatrixXd(m.rows(), 0);
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(m, Eigen::ComputeThinU);
-  Eigen::Index r = 0;
-  while (r < svd.singularValues().size() && svd.singularValues()(r) > tol) ++r;
-  return svd.matrixU().leftCols(r);
-}
-
-// Orthonormal basis of the smallest A-invariant subspace holding range(B), grown a block at a time
-// (A Q_new orthogonalised twice against Q), which avoids the powers of A of the Krylov matrix.
-Eigen::MatrixXd reachable_basis(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  constexpr double rel = 1e-9;
-  const Eigen::Index n = a.rows();
-  Eigen::MatrixXd q = orth(b, rel * b.norm());
-  Eigen::MatrixXd fresh = q;
-  const double tol = rel * std::max(a.norm(), b.norm());
-  while (fresh.cols() > 0 && q.cols() < n) {
-    Eigen::MatrixXd v = a * fresh;
-    for (int pass = 0; pass < 2; ++pass) v -= q * (q.transpose() * v);
-    fresh = orth(v, tol);
-    Eigen::MatrixXd grown(n, q.cols() + fresh.cols());
-    grown << q, fresh;
-    q = std::move(grown);
-  }
-  return q;
-}
-
 std::string read_text(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -208,15 +181,6 @@ std::string read_text(const std::string& path) {
 }
 
 }  // namespace
-
-lti::StateSpace minimal_realization(const lti::StateSpace& sys) {
-  if (sys.order() == 0) return sys;
-  const Eigen::MatrixXd q = reachable_basis(sys.a, sys.b);
-  const Eigen::MatrixXd a1 = q.transpose() * sys.a * q, b1 = q.transpose() * sys.b, c1 = sys.c * q;
-  // The observable part: the reachable subspace of the dual (A', C').
-  const Eigen::MatrixXd p = reachable_basis(a1.transpose(), c1.transpose());
-  return lti::StateSpace(p.transpose() * a1 * p, p.transpose() * b1, c1 * p, sys.d, sys.ts);
-}
 
 LtiFile read_lti_json(const std::string& path, bool allow_pi) {
   const Where w{path};

@@ -24,8 +24,4 @@ struct LtiFile {
 // allow_pi: the PI form is accepted (controllers).
 LtiFile read_lti_json(const std::string& path, bool allow_pi);
 
-// The part of (A, B, C) that is both controllable and observable, by orthogonal projections on
-// the Krylov subspaces: the same transfer matrix with no hidden modes.
-lti::StateSpace minimal_realization(const lti::StateSpace& sys);
-
 }  // namespace microrov::cli

@@ -12,6 +12,7 @@
 #include "microrov/lti/discretize.hpp"
 #include "microrov/lti/frequency_response.hpp"
 #include "microrov/lti/margin.hpp"
+#include "microrov/lti/minreal.hpp"
 #include "microrov/lti/mu.hpp"
 #include "microrov/lti/transfer_matrix.hpp"
 
@@ -361,6 +362,25 @@ TEST(Robustness, DiscreteLoopMatchesItsSisoMargin) {
   EXPECT_NEAR(r.output_multiloop.margin.alpha, 1.2, 1e-8);
   EXPECT_NEAR(*r.output_multiloop.margin.frequency, std::numbers::pi / ts, 1e-6);
   EXPECT_NEAR(r.output_loop_at_a_time[0].alpha, 1.2, 1e-10);
+}
+
+TEST(Minreal, TransferMatrixOfTheSatelliteLosesItsHiddenPoleCopies) {
+  // Each of the four entries of C (sI - A)^-1 B has the poles +/-10j: realised entry by entry that
+  // is 8 states, 6 of them hidden copies on the imaginary axis, which no feedback moves.
+  const StateSpace p = satellite();
+  std::vector<std::vector<TransferFunction>> g(2, std::vector<TransferFunction>(2, TransferFunction::gain(0.0)));
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j)
+      g[i][j] = TransferFunction({p.c(i, 0) * (j == 0 ? 1.0 : 0.0) + p.c(i, 1) * (j == 1 ? 1.0 : 0.0),
+                                  p.c(i, 0) * (j == 0 ? 0.0 : 10.0) + p.c(i, 1) * (j == 0 ? -10.0 : 0.0)},
+                                 {1.0, 0.0, 100.0});
+  const StateSpace full = realize(g);
+  EXPECT_EQ(full.order(), 8);
+  EXPECT_FALSE(feedback_loop(full, static_gain(Eigen::MatrixXd::Identity(2, 2))).stable);
+  const StateSpace m = minreal(full);
+  EXPECT_EQ(m.order(), 2);
+  for (double w : {0.0, 0.5, 3.0, 40.0}) EXPECT_NEAR((freqresp(m, w) - freqresp(p, w)).norm(), 0.0, 1e-9) << "w " << w;
+  EXPECT_TRUE(feedback_loop(m, static_gain(Eigen::MatrixXd::Identity(2, 2))).stable);
 }
 
 TEST(Robustness, BadLoopsAreRefusedWithTheReason) {

@@ -11,7 +11,9 @@ namespace microrov::lti {
 
 // G[i][j] is the transfer function from input j to output i; every row the same length, every
 // entry proper and of one sample time. Each non-zero entry gets its own controllable canonical
-// states (not minimal: uncontrollable or unobservable copies of shared poles are harmless here).
+// states, so entries that share poles leave uncontrollable or unobservable copies of them; harmless
+// for stable poles, but copies of a pole on the stability boundary stay in any closed loop: take
+// minreal(realize(g)) then (minreal.hpp).
 StateSpace realize(const std::vector<std::vector<TransferFunction>>& g);
 
 // second(first(u)): x = [x_first; x_second]. Inner sizes and sample times must agree.
