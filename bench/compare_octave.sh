@@ -7,10 +7,7 @@ cd "$(dirname "$0")/.."
 . bench/octave/side_by_side.sh
 bench=build/release/bench/lti_bench
 cli=build/release/apps/microrov/microrov
-if ! command -v octave-cli >/dev/null 2>&1; then
-  echo "octave-cli not found: install octave and octave-control to compare"; exit 0
-fi
-[ -x "$bench" ] || { echo "build first: cmake --preset release && cmake --build --preset release"; exit 1; }
+require_tools "$bench" "$cli"
 
 ours=$(mktemp); theirs=$(mktemp); trap 'rm -f "$ours" "$theirs"' EXIT
 bench_seconds "$bench" >"$ours"

@@ -9,10 +9,7 @@ cd "$(dirname "$0")/.."
 build=${BUILD_DIR:-build/release}
 bench=$build/bench/sysid_bench
 cli=$build/apps/microrov/microrov
-if ! command -v octave-cli >/dev/null 2>&1; then
-  echo "octave-cli not found: install octave and octave-control to compare"; exit 0
-fi
-[ -x "$bench" ] && [ -x "$cli" ] || { echo "build first: cmake --preset release && cmake --build --preset release"; exit 1; }
+require_tools "$bench" "$cli"
 
 data=$(mktemp --suffix=.csv); ours=$(mktemp); theirs=$(mktemp); trap 'rm -f "$data" "$ours" "$theirs"' EXIT
 "$bench" --write-data "$data"

@@ -5,9 +5,9 @@
 # timed there and scaled to the 10 runs microrov does. Needs a release build and octave-control.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. bench/octave/side_by_side.sh
 cli=build/release/apps/microrov/microrov
-command -v octave-cli >/dev/null 2>&1 || { echo "octave-cli not found: install octave and octave-control to compare"; exit 0; }
-[ -x "$cli" ] || { echo "build first: cmake --preset release && cmake --build --preset release"; exit 1; }
+require_tools "$cli"
 runs="${MPA_RUNS:-2}"
 
 calc() { awk "BEGIN { print $1 }"; }

@@ -22,3 +22,12 @@ print_times() {
         BEGIN { printf "%-26s %14s %14s " rf "\n", n, f(a), f(b), b / a }'
   done <"$1"
 }
+
+# require_tools PROGRAM..: exits 0 with a note without Octave (the comparison is optional), 1 when
+# a program to compare has not been built.
+require_tools() {
+  command -v octave-cli >/dev/null 2>&1 || { echo "octave-cli not found: install octave and octave-control to compare"; exit 0; }
+  for p in "$@"; do
+    [ -x "$p" ] || { echo "build first: cmake --preset release && cmake --build --preset release"; exit 1; }
+  done
+}

@@ -8,6 +8,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "peak_search.hpp"
 #include "response_evaluator.hpp"
 
 namespace microrov::lti {
@@ -62,26 +63,8 @@ PeakGain peak_gain_continuous(const StateSpace& sys, double tol, const Eigen::Ve
   // Polish the best seed by parabolic steps in ln w: a smooth peak is found to round-off in a few
   // evaluations, and then a single Hamiltonian usually confirms it.
   if (best.frequency > 0.0 && std::isfinite(best.frequency)) {
-    auto value = [&](double x) { return consider(std::exp(x)); };
-    double x1 = std::log(best.frequency), f1 = best.value;
-    double x0 = x1 - step, x2 = x1 + step, f0 = value(x0), f2 = value(x2);
-    for (int it = 0; it < 12 && f1 >= f0 && f1 >= f2; ++it) {
-      const double num = (x1 - x0) * (x1 - x0) * (f1 - f2) - (x1 - x2) * (x1 - x2) * (f1 - f0);
-      const double den = (x1 - x0) * (f1 - f2) - (x1 - x2) * (f1 - f0);
-      if (den == 0.0) break;
-      const double x = x1 - 0.5 * num / den;
-      if (!(x > x0 && x < x2) || std::abs(x - x1) < 1e-9 * std::max(1.0, std::abs(x1))) break;
-      const double fx = value(x);
-      if (fx > f1) {
-        if (x < x1) x2 = x1, f2 = f1;
-        else x0 = x1, f0 = f1;
-        x1 = x, f1 = fx;
-      } else if (x < x1) {
-        x0 = x, f0 = fx;
-      } else {
-        x2 = x, f2 = fx;
-      }
-    }
+    const double x1 = std::log(best.frequency);
+    detail::refine_peak([&](double x) { return consider(std::exp(x)); }, x1 - step, x1, x1 + step, 12);
   }
 
   const Eigen::Index p = sys.inputs(), q = sys.outputs();

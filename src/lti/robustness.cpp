@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "microrov/lti/mu.hpp"
+#include "peak_search.hpp"
 #include "response_evaluator.hpp"
 
 namespace microrov::lti {
@@ -33,9 +34,7 @@ struct Peak {
   MuBound mu;
 };
 
-// The largest mu upper bound near a grid maximum w between its neighbours lo and hi: successive
-// parabolic steps in ln w (a peak is found to round-off in a few evaluations), falling back to
-// bisection of the larger half when a step leaves the bracket.
+// The largest mu upper bound near a grid maximum w between its neighbours lo and hi.
 Peak refine(const MuAt& mu_at, double lo, double w, double hi, Peak best) {
   if (!(lo > 0.0) || !(hi > w) || !(w > lo) || std::isinf(hi)) return best;
   auto f = [&](double x) {
@@ -43,26 +42,7 @@ Peak refine(const MuAt& mu_at, double lo, double w, double hi, Peak best) {
     if (m.upper > best.mu.upper) best = {std::exp(x), m};
     return m.upper;
   };
-  double x0 = std::log(lo), x1 = std::log(w), x2 = std::log(hi);
-  double f0 = f(x0), f1 = f(x1), f2 = f(x2);
-  for (int it = 0; it < 30 && x2 - x0 > 1e-10 * std::max(1.0, std::abs(x1)); ++it) {
-    const double num = (x1 - x0) * (x1 - x0) * (f1 - f2) - (x1 - x2) * (x1 - x2) * (f1 - f0);
-    const double den = (x1 - x0) * (f1 - f2) - (x1 - x2) * (f1 - f0);
-    double x = den != 0.0 ? x1 - 0.5 * num / den : x1;
-    if (!(x > x0 && x < x2) || std::abs(x - x1) < 1e-12 * std::max(1.0, std::abs(x1)))
-      x = x1 - x0 > x2 - x1 ? 0.5 * (x0 + x1) : 0.5 * (x1 + x2);
-    const double fx = f(x);
-    if (fx > f1) {
-      if (x < x1) x2 = x1, f2 = f1;
-      else x0 = x1, f0 = f1;
-      x1 = x, f1 = fx;
-    } else if (x < x1) {
-      x0 = x, f0 = fx;
-    } else {
-      x2 = x, f2 = fx;
-    }
-    if (std::abs(fx - f1) <= 1e-14 * f1 && fx <= f1) break;
-  }
+  detail::refine_peak(f, std::log(lo), std::log(w), std::log(hi), 30);
   return best;
 }
 
