@@ -92,13 +92,15 @@ MultiloopMargin multiloop_continuous(const StateSpace& s, double skew) {
   MultiloopMargin out;
   for (int round = 0; round < 4 && !out.certified; ++round) {
     const PeakGain g = peak_gain(scaled(s, best.mu.scaling, shift));
+    // Where the constant scaling peaks, the free one is at least as good a candidate (a peak that
+    // the grid's refinement left a few ulps low is finished here to the Hamiltonian's accuracy).
+    const MuBound there = mu_at(g.frequency);
+    if (there.upper > best.mu.upper) best = {g.frequency, there};
     if (g.value <= best.mu.upper * (1.0 + 1e-6)) {
       out.certified = true;
       break;
     }
     // The constant scaling is exceeded somewhere: look there with the scaling free.
-    const MuBound there = mu_at(g.frequency);
-    if (there.upper > best.mu.upper) best = {g.frequency, there};
     if (!std::isinf(g.frequency) && g.frequency > 0.0) best = refine(mu_at, g.frequency / 1.2, g.frequency, g.frequency * 1.2, best);
   }
   out.mu_upper = best.mu.upper;
