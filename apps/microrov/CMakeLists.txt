@@ -5,6 +5,7 @@ add_executable(microrov
   identify.cpp
   tune.cpp
   design.cpp
+  specs_option.cpp
   model_option.cpp
   cli_support.cpp
   reproduce.cpp
@@ -16,7 +17,7 @@ add_executable(microrov
   survey.cpp
   robust.cpp
   lti_json.cpp)
-target_link_libraries(microrov PRIVATE microrov::lti microrov::sysid microrov::vehicle microrov::tune microrov::report microrov::io microrov::fil microrov::station CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(microrov PRIVATE microrov::lti microrov::sysid microrov::vehicle microrov::tune microrov::report microrov::io microrov::fil microrov::station CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt tomlplusplus::tomlplusplus)
 microrov_warnings(microrov)
 # CLI11, nlohmann-json and Eigen (through lti) are header-heavy: parse them once for all the
 # subcommands instead of once per file (about a third of the CLI's build time).

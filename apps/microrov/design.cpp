@@ -11,6 +11,7 @@
 #include "microrov/lti/pid.hpp"
 #include "microrov/tune/mprl.hpp"
 #include "model_option.hpp"
+#include "specs_option.hpp"
 
 namespace microrov::cli {
 
@@ -22,6 +23,7 @@ struct DesignArgs {
   ModelChoice model;
   std::string kp_range, ki_range;
   unsigned grid = 60;
+  SpecsChoice specs;
   bool json = false;
 };
 
@@ -35,7 +37,7 @@ std::pair<double, double> range(const std::string& text, const std::string& what
 nlohmann::json verdict_json(const control::AxisVerdict& v, bool pm_rule) {
   return {{"stable", v.stable},           {"peak_time", v.peak_time},
           {"overshoot", v.overshoot},     {"settling_time", v.settling_time},
-          {"infinite_gain_margin", v.infinite_gain_margin}, {"phase_margin_60", v.phase_margin},
+          {"gain_margin", v.gain_margin}, {"phase_margin", v.required_phase_margin}, {"phase_margin_60", v.phase_margin},
           {"all_time_domain", v.stable && v.peak_time && v.overshoot && v.settling_time}, {"phase_margin_rule_this_axis", pm_rule}};
 }
 
@@ -45,7 +47,8 @@ void run(const DesignArgs& a) {
   const lti::TransferFunction plant = plant_for(a.model, a.axis);
   const bool heave = a.axis == "heave";
   tune::MprlOptions o;
-  o.specs = heave ? control::heave_specs : control::yaw_specs;
+  const ResolvedSpecs specs = resolve_specs(a.specs, a.axis);
+  o.specs = specs.specs;
   const auto kp = range(a.kp_range, "--kp-range", heave ? std::pair{20.0, 1000.0} : std::pair{20.0, 600.0});
   const auto ki = range(a.ki_range, "--ki-range", {1.0, 300.0});
   o.kp_lo = kp.first;
@@ -66,8 +69,7 @@ void run(const DesignArgs& a) {
     nlohmann::json j{{"method", "mprl"},
                      {"axis", a.axis},
                      {"model", describe(a.model, a.axis)},
-                     {"specs", {{"max_peak_time_s", o.specs.max_peak_time_s}, {"max_overshoot_pct", o.specs.max_overshoot_pct},
-                                {"max_settling_time_s", o.specs.max_settling_time_s}, {"min_phase_margin_deg", control::min_phase_margin_deg}}},
+                     {"specs", specs.json},
                      {"gains", {{"kp", c.kp}, {"ki", c.ki}}},
                      {"feasible", r.feasible},
                      {"max_slack", number(r.max_slack)},
@@ -85,15 +87,19 @@ void run(const DesignArgs& a) {
   fmt::print("MPRL design, {} loop ({}), grid {} x {} over kp [{:g}, {:g}], ki [{:g}, {:g}]\n", a.axis,
              describe(a.model, a.axis), a.grid, a.grid, o.kp_lo, o.kp_hi, o.ki_lo, o.ki_hi);
   fmt::print("gains        kp = {:.2f}, ki = {:.2f}  ({})\n", c.kp, c.ki,
-             r.feasible ? fmt::format("the lowest gains that meet Tp, Ts and %OS with a {:.0f} % margin", 100.0 * std::min(o.min_slack, 0.5 * r.max_slack))
-                        : std::string("no grid point meets all time specs: least violation"));
+             r.feasible ? fmt::format("the lowest gains that meet the specs with a {:.0f} % margin", 100.0 * std::min(o.min_slack, 0.5 * r.max_slack))
+                        : std::string("no grid point meets all the specs: least violation"));
   fmt::print("peak time    {:.3f} s  (<= {:g} s: {})\n", c.peak_time, o.specs.max_peak_time_s, yes(v.peak_time));
   fmt::print("settling     {:.3f} s  (<= {:g} s, 2 % band: {})\n", c.settling_time, o.specs.max_settling_time_s, yes(v.settling_time));
   fmt::print("overshoot    {:.2f} %  (<= {:g} %: {})\n", c.overshoot, o.specs.max_overshoot_pct, yes(v.overshoot));
-  fmt::print("gain margin  {}  (infinite: {})\n", std::isinf(c.gain_margin_db) ? std::string("inf") : fmt::format("{:.2f} dB", c.gain_margin_db),
-             yes(v.infinite_gain_margin));
-  fmt::print("phase margin {:.2f} deg  (>= 60 deg on at least one axis; this axis: {})\n", c.phase_margin_deg,
-             v.phase_margin ? "yes" : "no");
+  const bool infinite_gm = o.specs.min_gain_margin_db >= control::infinite_margin_db;
+  fmt::print("gain margin  {}  ({}: {})\n", std::isinf(c.gain_margin_db) ? std::string("inf") : fmt::format("{:.2f} dB", c.gain_margin_db),
+             infinite_gm ? std::string("infinite") : fmt::format(">= {:g} dB", o.specs.min_gain_margin_db), yes(v.gain_margin));
+  if (o.specs.min_phase_margin_deg > 0.0)
+    fmt::print("phase margin {:.2f} deg  (>= {:g} deg: {})\n", c.phase_margin_deg, o.specs.min_phase_margin_deg, yes(v.required_phase_margin));
+  else
+    fmt::print("phase margin {:.2f} deg  (>= 60 deg on at least one axis; this axis: {})\n", c.phase_margin_deg,
+               v.phase_margin ? "yes" : "no");
 }
 
 }  // namespace
@@ -109,6 +115,12 @@ void add_design(CLI::App& app) {
   sub->add_option("--kp-range", args->kp_range, "LO,HI of the kp grid");
   sub->add_option("--ki-range", args->ki_range, "LO,HI of the ki grid");
   sub->add_option("--grid", args->grid, "Grid points per gain")->default_val(60);
+  sub->add_option("--specs", args->specs.file, "TOML of specs (max_peak_time_s, max_settling_time_s, max_overshoot_pct, min_gain_margin_db, min_phase_margin_deg)");
+  sub->add_option("--tp", args->specs.tp, "Largest peak time, s (default: the axis's Section 5 value)");
+  sub->add_option("--ts", args->specs.ts, "Largest settling time (2 % band), s");
+  sub->add_option("--os", args->specs.os, "Largest overshoot, %");
+  sub->add_option("--gm", args->specs.gm, "Smallest gain margin, dB (default inf, the paper's)");
+  sub->add_option("--pm", args->specs.pm, "Smallest phase margin on this axis, deg (default none; the paper asks 60 on one axis)");
   sub->add_flag("--json", args->json, "Print one JSON object (with the grid and the spec contours)");
   sub->callback([args] { run(*args); });
 }

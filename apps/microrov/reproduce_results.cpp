@@ -36,7 +36,7 @@ json identified_json(const IdentifiedModel& m) {
 
 json verdict_json(const control::AxisVerdict& v) {
   return {{"stable", v.stable},     {"peak_time", v.peak_time},     {"overshoot", v.overshoot},
-          {"settling_time", v.settling_time}, {"infinite_gain_margin", v.infinite_gain_margin},
+          {"settling_time", v.settling_time}, {"infinite_gain_margin", v.gain_margin},
           {"phase_margin", v.phase_margin}, {"all", v.all()}};
 }
 

@@ -104,6 +104,12 @@ MprlResult mprl(const lti::TransferFunction& plant, const MprlOptions& o) {
         g.slack = std::min({(o.specs.max_peak_time_s - g.peak_time) / o.specs.max_peak_time_s,
                             (o.specs.max_settling_time_s - g.settling_time) / o.specs.max_settling_time_s,
                             (o.specs.max_overshoot_pct - g.overshoot) / o.specs.max_overshoot_pct});
+        // Margins the user asked for count like the time specs (relative slack); the paper's
+        // infinite gain margin is a property of the plant's structure, checked, not searched.
+        const double gm = o.specs.min_gain_margin_db, pm = o.specs.min_phase_margin_deg;
+        if (gm > 0.0 && gm < control::infinite_margin_db)
+          g.slack = std::min(g.slack, std::isinf(g.gain_margin_db) ? 1.0 : (g.gain_margin_db - gm) / gm);
+        if (pm > 0.0) g.slack = std::min(g.slack, (g.phase_margin_deg - pm) / pm);
       }
       tp.push_back(g.peak_time);
       ts.push_back(g.settling_time);

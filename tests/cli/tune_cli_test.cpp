@@ -3,6 +3,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
+#include <string>
+
 #include "run_cli.hpp"
 
 namespace microrov {
@@ -66,8 +69,56 @@ TEST(DesignCli, MprlGivesGainsVerdictsAndContours) {
   EXPECT_EQ(j["grid"].size(), 400u);
   EXPECT_EQ(j["contours"].size(), 3u);
   EXPECT_TRUE(j["verdict"].contains("overshoot"));
-  EXPECT_EQ(j["specs"]["max_overshoot_pct"], 20.0);
+  EXPECT_EQ(j["specs"]["max_overshoot_pct"]["value"], 20.0);
+  EXPECT_EQ(j["specs"]["max_overshoot_pct"]["source"], "paper yaw defaults (Section 5)");
+  EXPECT_EQ(j["specs"]["min_gain_margin_db"]["value"], "inf");
   EXPECT_EQ(run_cli("design --method ziegler").exit_code, 2);
+}
+
+TEST(DesignCli, SpecsFromOptionsAndFilesDecideTheGains) {
+  // A builder's own specs on the paper's heave model: slower but with less overshoot and a phase
+  // margin, checked on the chosen gains.
+  const auto r = run_cli("design --axis heave --grid 30 --tp 8 --ts 15 --os 2 --pm 65 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["specs"]["max_overshoot_pct"]["value"], 2.0);
+  EXPECT_EQ(j["specs"]["max_overshoot_pct"]["source"], "--os");
+  EXPECT_EQ(j["specs"]["max_peak_time_s"]["source"], "--tp");
+  EXPECT_EQ(j["specs"]["min_phase_margin_deg"]["value"], 65.0);
+  ASSERT_TRUE(j["feasible"].get<bool>());
+  EXPECT_LE(j["performance"]["overshoot_pct"].get<double>(), 2.0);
+  EXPECT_LE(j["performance"]["settling_time"].get<double>(), 15.0);
+  EXPECT_GE(j["performance"]["phase_margin_deg"].get<double>(), 65.0);
+  EXPECT_TRUE(j["verdict"]["phase_margin"].get<bool>());
+  const json paper = json::parse(run_cli("design --axis heave --grid 30 --json").out);
+  EXPECT_NE(j["gains"], paper["gains"]) << "the specs must change the design";
+
+  const std::string dir = ::testing::TempDir();
+  const std::string file = dir + "/specs.toml";
+  std::FILE* f = std::fopen(file.c_str(), "w");
+  std::fputs("# a slower vehicle\n[specs]\nmax_overshoot_pct = 2\nmin_gain_margin_db = 12.5\n", f);
+  std::fclose(f);
+  const auto rf = run_cli("design --axis heave --grid 30 --specs " + file + " --tp 8 --ts 15 --json");
+  ASSERT_EQ(rf.exit_code, 0) << rf.err;
+  const json jf = json::parse(rf.out);
+  EXPECT_EQ(jf["specs"]["max_overshoot_pct"]["source"], file);
+  EXPECT_EQ(jf["specs"]["min_gain_margin_db"]["value"], 12.5);
+  EXPECT_EQ(jf["specs"]["max_settling_time_s"]["source"], "--ts");
+  EXPECT_LE(jf["performance"]["overshoot_pct"].get<double>(), 2.0);
+
+  const std::string bad = dir + "/bad_specs.toml";
+  f = std::fopen(bad.c_str(), "w");
+  std::fputs("max_overshoot_pct = 5\nmax_rise_time_s = 1\n", f);
+  std::fclose(f);
+  const auto rb = run_cli("design --axis heave --specs " + bad);
+  EXPECT_EQ(rb.exit_code, 2);
+  EXPECT_NE(rb.err.find("bad_specs.toml:2: unknown key 'max_rise_time_s'"), std::string::npos) << rb.err;
+  const auto rn = run_cli("design --axis heave --os -3");
+  EXPECT_EQ(rn.exit_code, 2);
+  EXPECT_NE(rn.err.find("--os: must be a positive number"), std::string::npos) << rn.err;
+  const auto rm = run_cli("design --axis heave --specs " + dir + "/none.toml");
+  EXPECT_EQ(rm.exit_code, 2);
+  EXPECT_NE(rm.err.find("none.toml: cannot open for reading"), std::string::npos) << rm.err;
 }
 
 }  // namespace

@@ -114,7 +114,7 @@ TEST(Specs, SectionFiveCriteria) {
   EXPECT_TRUE(yaw.settling_time);
   EXPECT_FALSE(yaw.phase_margin);
   EXPECT_TRUE(phase_margin_rule(ok, yaw));  // 60 deg in at least one DoF
-  EXPECT_FALSE(check({true, 1, 1, 1, 12.0, 80}, yaw_specs).infinite_gain_margin);
+  EXPECT_FALSE(check({true, 1, 1, 1, 12.0, 80}, yaw_specs).gain_margin);
   EXPECT_FALSE(check({false, 1, 1, 1, INFINITY, 80}, yaw_specs).all());
 }
 

@@ -6,10 +6,18 @@
 namespace microrov {
 namespace control {
 
+// A gain margin at least this large counts as infinite (no phase crossover); 1e30 fits a 32-bit
+// AVR double.
+constexpr double infinite_margin_db = 1e30;
+
 struct AxisSpecs {
   double max_peak_time_s;
   double max_overshoot_pct;
   double max_settling_time_s;  // 2 % band
+  // Margins required of this loop: the paper asks for an infinite gain margin on each axis (and
+  // 60 deg of phase margin on at least one of the two, phase_margin_rule below, so none per axis).
+  double min_gain_margin_db = infinite_margin_db;
+  double min_phase_margin_deg = 0.0;
 };
 
 // Section 5: yaw Tp <= 3 s, %OS <= 20, Ts < 5 s; heave Tp <= 5 s, %OS <= 25, Ts < 10 s;
@@ -32,9 +40,10 @@ struct AxisVerdict {
   bool peak_time;
   bool overshoot;
   bool settling_time;
-  bool infinite_gain_margin;
-  bool phase_margin;  // >= 60 deg on this axis (the joint rule is in check_pair)
-  bool all() const { return stable && peak_time && overshoot && settling_time && infinite_gain_margin; }
+  bool gain_margin;           // meets the spec's minimum (the paper's: infinite)
+  bool phase_margin;          // >= 60 deg on this axis (the paper's joint rule: phase_margin_rule)
+  bool required_phase_margin; // meets the spec's own minimum on this axis
+  bool all() const { return stable && peak_time && overshoot && settling_time && gain_margin && required_phase_margin; }
 };
 
 inline AxisVerdict check(const AxisPerformance& p, const AxisSpecs& s) {
@@ -43,8 +52,9 @@ inline AxisVerdict check(const AxisPerformance& p, const AxisSpecs& s) {
   v.peak_time = p.stable && p.peak_time_s <= s.max_peak_time_s;
   v.overshoot = p.stable && p.overshoot_pct <= s.max_overshoot_pct;
   v.settling_time = p.stable && p.settling_time_s <= s.max_settling_time_s;
-  v.infinite_gain_margin = p.stable && p.gain_margin_db >= 1e30;  // +inf (no phase crossover); 1e30 fits a 32-bit AVR double
+  v.gain_margin = p.stable && p.gain_margin_db >= (s.min_gain_margin_db < infinite_margin_db ? s.min_gain_margin_db : infinite_margin_db);
   v.phase_margin = p.stable && p.phase_margin_deg >= min_phase_margin_deg;
+  v.required_phase_margin = p.stable && p.phase_margin_deg >= s.min_phase_margin_deg;
   return v;
 }
 

@@ -17,7 +17,7 @@ struct GridPoint {
   double peak_time, settling_time, overshoot;  // meaningful when stable and settled
   double phase_margin_deg, gain_margin_db;
   double damping;  // of the least-damped closed-loop pole (1 for real poles)
-  double slack;    // min over Tp, Ts, %OS of (limit - value) / limit: > 0 meets all
+  double slack;    // min over Tp, Ts, %OS (and the margins the specs ask) of the relative slack: > 0 meets all
 };
 
 struct Contour {
