@@ -113,8 +113,10 @@ Figure resid_figure(const std::string& name, const IdentifiedModel& m, const std
 Figure mprl_figure(const std::string& name, const AxisDesign& d, const std::string& caption) {
   Figure f = start(name, "MPRL contours, " + d.axis + " loop", caption);
   Panel p;
-  p.xlabel = "kp";
-  p.ylabel = "ki";
+  // The PI acts on the error in m (heave) or rad (yaw) and commands thrust in command units.
+  const std::string e = d.axis == "heave" ? "m" : "rad";
+  p.xlabel = "kp (command units / " + e + ")";
+  p.ylabel = "ki (command units / (" + e + " s))";
   p.x_range = std::pair{d.mprl.kp_values.front(), d.mprl.kp_values.back()};
   p.y_range = std::pair{d.mprl.ki_values.front(), d.mprl.ki_values.back()};
   for (const tune::Contour& c : d.mprl.contours) {
@@ -132,6 +134,13 @@ Figure mprl_figure(const std::string& name, const AxisDesign& d, const std::stri
     }
     p.series.push_back(s);
   }
+  // Which side of each contour is feasible: the grid points that meet Tp, Ts and %OS at once.
+  Series ok;
+  ok.label = "meets Tp, Ts and %OS";
+  ok.style = "dots";
+  for (const tune::GridPoint& g : d.mprl.grid)
+    if (g.slack >= 0.0) ok.x.push_back(g.kp), ok.y.push_back(g.ki);
+  if (!ok.x.empty()) p.series.insert(p.series.begin(), ok);
   for (const LoopRow& l : d.loops)
     p.series.push_back(line(fmt::format("{} ({:.0f}, {:.1f})", l.controller, l.kp, l.ki), {l.kp}, {l.ki}, "points"));
   f.panels.push_back(p);
@@ -227,6 +236,41 @@ Figure convergence_figure(const std::string& name, const ModeResults& m, const s
   return f;
 }
 
+// The open-loop multistep experiments (the paper's Fig 5): each axis's input and response, the
+// training record solid, the validation record (another seed and step pattern) dashed.
+Figure experiments_figure(const std::string& name, const Results& r, const std::string& caption) {
+  Figure f = start(name, "Open-loop multistep experiments in the virtual pool (Fig 5)", caption);
+  Panel uh, depth, uy, yaw;
+  uh.title = "(a) heave input";
+  uh.ylabel = "u_heave (command units)";
+  depth.title = "(b) depth response";
+  depth.ylabel = "depth (m)";
+  uy.title = "(c) yaw input";
+  uy.ylabel = "u_yaw (command units)";
+  yaw.title = "(d) yaw response";
+  yaw.ylabel = "yaw (rad)";
+  for (Panel* p : {&uh, &depth, &uy, &yaw}) p->xlabel = "t (s)";
+  for (const char* part : {"train", "valid"}) {
+    const std::string style = std::string(part) == "train" ? "lines" : "dashed";
+    const std::string label = std::string(part) == "train" ? "training" : "validation";
+    if (const auto it = r.experiments.find(std::string("heave_") + part); it != r.experiments.end()) {
+      const std::vector<double> t = thin(it->second.column("t"), 5);
+      uh.series.push_back(line(label, t, thin(it->second.column("u_heave"), 5), style == "lines" ? "steps" : style));
+      depth.series.push_back(line(label, t, thin(it->second.column("depth_m"), 5), style));
+    }
+    if (const auto it = r.experiments.find(std::string("yaw_") + part); it != r.experiments.end()) {
+      const std::vector<double> t = thin(it->second.column("t"), 5);
+      uy.series.push_back(line(label, t, thin(it->second.column("u_yaw"), 5), style == "lines" ? "steps" : style));
+      yaw.series.push_back(line(label, t, thin(it->second.column("yaw_rad"), 5), style));
+    }
+  }
+  f.panels = {uh, depth, uy, yaw};
+  f.columns = 2;
+  f.width_px = 1000;
+  f.panel_height_px = 260;
+  return f;
+}
+
 Figure scenario_figure(const std::string& name, const Results& r, int scenario, const std::string& caption) {
   Figure f = start(name,
                    scenario == 1 ? "Scenario I: heave steps, yaw held at 0 (nonlinear vehicle)"
@@ -236,11 +280,11 @@ Figure scenario_figure(const std::string& name, const Results& r, int scenario, 
   depth.title = "(a) depth";
   depth.ylabel = "depth (m)";
   uh.title = "(b) heave control effort";
-  uh.ylabel = "u_heave (units)";
+  uh.ylabel = "u_heave (command units)";
   yaw.title = "(c) yaw";
   yaw.ylabel = "yaw (rad)";
   uy.title = "(d) yaw control effort";
-  uy.ylabel = "u_yaw (units)";
+  uy.ylabel = "u_yaw (command units)";
   for (Panel* p : {&depth, &uh, &yaw, &uy}) p->xlabel = "t (s)";
   const vehicle::Record* first = nullptr;
   for (const ScenarioRun& run : r.scenarios) {
@@ -259,8 +303,15 @@ Figure scenario_figure(const std::string& name, const Results& r, int scenario, 
     depth.series.push_back(line("setpoint", t, thin(first->column("depth_sp_m"), 5), "dashed"));
     yaw.series.push_back(line("setpoint", t, thin(first->column("yaw_sp_rad"), 5), "dashed"));
   }
-  if (scenario == 1) f.panels = {depth, uh, yaw, uy};
-  else f.panels = {yaw, uy, depth, uh};
+  if (scenario == 1) {
+    f.panels = {depth, uh, yaw, uy};
+  } else {  // the commanded axis first, lettered in reading order
+    yaw.title = "(a) yaw";
+    uy.title = "(b) yaw control effort";
+    depth.title = "(c) depth";
+    uh.title = "(d) heave control effort";
+    f.panels = {yaw, uy, depth, uh};
+  }
   f.columns = 2;
   f.width_px = 1000;
   f.panel_height_px = 280;
@@ -297,8 +348,11 @@ Cell cell(const LoopRow* l, const std::string& q, const control::AxisSpecs& s) {
   const lti::LoopAnalysis& a = l->analysis;
   const bool ok = a.closed_loop_stable && a.step.status == lti::StepInfo::Status::ok;
   if (q == "gains") return {fmt::format("{:.0f}, {:.1f}", l->kp, l->ki), ""};
-  if (q == "GM (dB)")
-    return {num(a.margins.gain_margin_db), verdict(a.closed_loop_stable && a.margins.gain_margin_db >= 1e30)};
+  if (q == "GM (dB)") {
+    const bool met = a.closed_loop_stable && a.margins.gain_margin_db >= control::infinite_margin_db;
+    // Section 5 asks for an infinite gain margin: a finite one, however large, is short of it.
+    return {num(a.margins.gain_margin_db), met ? "met" : a.closed_loop_stable ? "missed (spec: infinite)" : "missed"};
+  }
   if (q == "PM (deg)") return {fixed(a.margins.phase_margin_deg, 1), verdict(a.closed_loop_stable && a.margins.phase_margin_deg >= 60.0)};
   if (!ok) return {"unstable", "missed"};
   if (q == "Tp (s)") return {fixed(a.step.peak_time, 2), verdict(a.step.peak_time <= s.max_peak_time_s)};
@@ -653,6 +707,10 @@ void write_report(const Results& r, const nlohmann::json& j) {
   const IdentifiedModel* yw = find_identified(r, "yaw");
   const ModeResults& pm = r.modes.front();
 
+  if (!r.experiments.empty())
+    figs.push_back(experiments_figure("fig05_experiments", r,
+                                      "The four open-loop experiments: the multistep inputs and the measured depth and heading "
+                                      "(training solid, validation dashed), as the paper's Fig 5."));
   if (tf) {
     figs.push_back(fit_figure("fig07_tf_fit", *tf, false, "Coupling TF model against its training data (as the paper's Fig 7)."));
     figs.push_back(resid_figure("fig08_tf_resid", *tf, "Residual test of the TF model (Fig 8): the ACF leaves the 99 % band, the CCF stays inside."));
@@ -769,6 +827,7 @@ void write_report(const Results& r, const nlohmann::json& j) {
         "and once for validation (seed {}, another step pattern and sensor noise). The telemetry is in `data/` with the "
         "columns `microrov identify` reads.",
         s.seed, s.seed + 1));
+    figure(doc, "fig05_experiments");
     doc.heading(2, "2. Identification");
     doc.paragraph(fmt::format(
         "The 50 Hz records are down-sampled to {:g} s (the inputs are held on that grid, so nothing is lost) and detrended. "
@@ -795,8 +854,8 @@ void write_report(const Results& r, const nlohmann::json& j) {
   doc.heading(2, "3. Design: MPRL and MPA");
   {
     doc.paragraph(fmt::format(
-        "MPRL: closed-loop step characteristics over a {0}×{0} grid of (kp, ki); the gains that meet Tp, Ts and %OS with the "
-        "most slack. MPA: {1} agents, {2} iterations, {3} seeded runs, ITAE of the unit step over {4:g} s on the digital loop "
+        "MPRL: closed-loop step characteristics over a {0}×{0} grid of (kp, ki); the lowest gains that meet Tp, Ts and %OS "
+        "with a 10 % margin (or half the grid's best margin when that is less; docs/tuning.md). MPA: {1} agents, {2} iterations, {3} seeded runs, ITAE of the unit step over {4:g} s on the digital loop "
         "(Table 3 bounds: heave [20, 400], yaw [50, 300]); the pagmo peers run at the same budget of {5} evaluations per run.",
         s.mprl_steps, s.agents, s.iterations, s.runs, s.horizon_s, 2ull * s.agents * s.iterations));
     {
@@ -829,7 +888,9 @@ void write_report(const Results& r, const nlohmann::json& j) {
 
   doc.heading(2, "4. Analysis: Tables 4 and 5");
   doc.paragraph("Each computed column has its verdict against Section 5 (Tp, Ts 2 %, %OS; infinite gain margin; phase "
-                "margin ≥ 60° in at least one axis — the per-axis verdict below says whether this axis has it). "
+                "margin ≥ 60° in at least one axis — the per-axis verdict below says whether this axis has it). The gain "
+                "margin spec is the paper's \"infinite\": a finite margin such as the identified yaw loops' ≈ 20 dB (from "
+                "that model's high-frequency zero) is comfortable in practice but short of it, and is marked so. "
                 "\"Paper model + paper gains\" recomputes the paper's own numbers; docs/paper-notes.md explains every "
                 "difference larger than rounding.");
   for (const char* axis : {"heave", "yaw"}) {
@@ -854,8 +915,8 @@ void write_report(const Results& r, const nlohmann::json& j) {
                               "tether, sensor noise; seed {}). Errors use the true state.",
                               r.primary, s.seed));
     Table t;
-    t.caption = "Scenario metrics (RMS and peak over the run; effort as the command's deviation from trim)";
-    t.header = {"scenario", "controller", "depth RMS (m)", "depth peak (m)", "yaw RMS (rad)", "yaw peak (rad)",
+    t.caption = "Scenario metrics (RMS and peak of the deviation from the setpoint over the run; effort as the command's deviation from trim)";
+    t.header = {"scenario", "controller", "depth error RMS (m)", "depth error peak (m)", "yaw error RMS (rad)", "yaw error peak (rad)",
                 "u_heave RMS", "u_yaw RMS", "saturated (s)"};
     t.align = "llrrrrrrr";
     for (const ScenarioRun& run : r.scenarios) {

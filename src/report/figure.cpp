@@ -251,6 +251,8 @@ std::string with_clause(const Series& s) {
     w += "lines";
   } else if (is_palette(s)) {
     w += "points";
+  } else if (s.style == "dots") {  // small filled points: a region, under the markers drawn on it
+    w += "points pt 7 ps 0.35";
   } else {
     w += s.style;
   }
@@ -340,6 +342,7 @@ void write_panel(std::ostringstream& gp, const Figure& f, std::size_t p, const s
     item += " fs transparent solid 0.2 noborder notitle";
     items.push_back(item);
   }
+  int line_rank = 0;
   for (const std::size_t k : drawn) {
     const Series& s = panel.series[k];
     std::string item = "dat index ";
@@ -349,6 +352,12 @@ void write_panel(std::ostringstream& gp, const Figure& f, std::size_t p, const s
     item += " lt ";
     item += std::to_string(k % linetypes + 1);
     if (s.style == "dashed") item += " dt 2";
+    // Each later curve a little thinner, so one drawn exactly over another leaves it showing as an
+    // outline instead of hiding it.
+    if (s.style == "lines" || s.style == "dashed" || s.style == "steps" || s.style == "linespoints") {
+      item += " lw ";
+      item += number(std::max(1.0, 3.0 - 0.5 * line_rank++));
+    }
     if (is_palette(s)) item += " pt 7 lc palette";
     if (s.label.empty()) {
       item += " notitle";
@@ -384,7 +393,8 @@ void write_script(const Figure& f, const std::vector<std::vector<int>>& blocks, 
   }
   gp << "set linetype cycle " << linetypes << "\n"
      << "set grid xtics ytics back lc rgb \"#d4d4d4\" lw 1 dt solid\n"
-     << "set key top right opaque box lc rgb \"#bbbbbb\" samplen 2\n"
+     << "# The key goes beside each plot, where it can never cover a curve.\n"
+     << "set key outside right top vertical box lc rgb \"#bbbbbb\" samplen 2\n"
      << "set border lc rgb \"#404040\"\n\n"
      << "# The same drawing twice: SVG for the HTML report, PNG for everything else.\n"
      << "do for [out in \"svg png\"] {\n"
@@ -435,7 +445,7 @@ bool non_empty_file(const std::string& path) {
 }  // namespace
 
 const std::vector<std::string>& series_styles() {
-  static const std::vector<std::string> s{"lines", "dashed", "points", "linespoints", "steps", "impulses", "palette"};
+  static const std::vector<std::string> s{"lines", "dashed", "points", "dots", "linespoints", "steps", "impulses", "palette"};
   return s;
 }
 

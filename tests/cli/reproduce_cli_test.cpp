@@ -111,7 +111,7 @@ TEST(ReproduceCli, FilesArePresentAndTheHtmlShowsEveryFigure) {
   std::set<std::string> figures;
   for (const auto& e : fs::directory_iterator(dir + "/figures"))
     if (e.path().extension() == ".gp") figures.insert(e.path().stem().string());
-  for (const char* f : {"fig07_tf_fit", "fig08_tf_resid", "fig10_armax_fit", "fig11_armax_resid", "fig13_armax_validation",
+  for (const char* f : {"fig05_experiments", "fig07_tf_fit", "fig08_tf_resid", "fig10_armax_fit", "fig11_armax_resid", "fig13_armax_validation",
                         "fig15_mprl_heave", "fig16_mprl_yaw", "fig18_bode_heave", "fig19_bode_yaw", "fig_convergence",
                         "fig_steps_identified", "fig_steps_paper", "fig20_scenario1", "fig21_scenario2", "fig_robust_sigma",
                         "fig_robust_disks"})

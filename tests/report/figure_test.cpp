@@ -216,9 +216,9 @@ TEST(Figure, ScriptSetsBothTerminalsAndPlotsEverySeriesByIndex) {
   EXPECT_TRUE(has("set multiplot layout 1,2 rowsfirst title \"Fit of G(s)\" noenhanced\n")) << gp;
   EXPECT_TRUE(has("dat = \"fig07_tf_fit.dat\"\n")) << gp;
   EXPECT_FALSE(has(dir.str())) << "paths in the script are relative to its directory";
-  EXPECT_TRUE(has("dat index 0 using 1:2 with lines lt 1 title \"ITAE = 1\" noenhanced")) << gp;
+  EXPECT_TRUE(has("dat index 0 using 1:2 with lines lt 1 lw 3 title \"ITAE = 1\" noenhanced")) << gp;
   EXPECT_TRUE(has("dat index 1 using 1:3:4 with filledcurves lt 1 fs transparent solid 0.2 noborder notitle")) << gp;
-  EXPECT_TRUE(has("dat index 1 using 1:2 with lines lt 1 dt 2 title \"y\" noenhanced")) << gp;
+  EXPECT_TRUE(has("dat index 1 using 1:2 with lines lt 1 dt 2 lw 3 title \"y\" noenhanced")) << gp;
   EXPECT_FALSE(has("index 2")) << "the empty and all-NaN series have no block";
   EXPECT_TRUE(has("# skipped, no points: series 'empty' (panel 1)")) << gp;
   // The band comes before its line, so the line is drawn on top.
@@ -233,7 +233,8 @@ TEST(Figure, ScriptSetsBothTerminalsAndPlotsEverySeriesByIndex) {
   EXPECT_TRUE(has("set arrow from first 2, graph 0 to first 2, graph 1 nohead dt 2 lw 1 lc rgb \"gray50\"")) << gp;
   for (int lt = 1; lt <= 8; ++lt) EXPECT_TRUE(has("set linetype " + std::to_string(lt) + " lc rgb")) << lt;
   EXPECT_TRUE(has("set grid")) << gp;
-  EXPECT_TRUE(has("set key top right")) << gp;
+  EXPECT_TRUE(has("set key outside")) << gp;  // beside the plot: it never covers a curve
+  EXPECT_TRUE(has("using 1:2 with lines lt 1 lw 3")) << gp;  // later curves thinner: coincident ones both show
 }
 
 TEST(Figure, APanelWithNothingToDrawSaysNoData) {
@@ -356,7 +357,7 @@ TEST(Figure, PalettePanelScriptSetsColourBoxAndLaterPanelsUnsetIt) {
   // The line panel must not inherit the colour box or the aspect ratio.
   EXPECT_TRUE(has(two, "  unset colorbox\n")) << gp;
   EXPECT_TRUE(has(two, "  set size noratio\n")) << gp;
-  EXPECT_TRUE(has(two, "dat index 1 using 1:2 with lines lt 1 title \"depth\" noenhanced")) << gp;
+  EXPECT_TRUE(has(two, "dat index 1 using 1:2 with lines lt 1 lw 3 title \"depth\" noenhanced")) << gp;
   EXPECT_FALSE(has(two, "palette")) << gp;
   EXPECT_FALSE(has(two, "  set colorbox\n")) << gp;
 

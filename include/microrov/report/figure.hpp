@@ -13,7 +13,7 @@ namespace microrov::report {
 struct Series {
   std::string label;           // legend entry ("" = no legend entry)
   std::vector<double> x, y;    // same length; a NaN in x or y breaks the line (contour polylines)
-  std::string style = "lines"; // "lines", "dashed", "points", "linespoints", "steps", "impulses", "palette"
+  std::string style = "lines"; // "lines", "dashed", "points", "dots", "linespoints", "steps", "impulses", "palette"
   std::vector<double> y_low, y_high;  // optional shaded band, same length as x, drawn under the line
   std::vector<double> color;   // optional per-point value mapped to colour (style "palette"): same length as x
 };
