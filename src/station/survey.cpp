@@ -3,17 +3,16 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
 #include "finite_or_null.hpp"
 #include "microrov/io/atomic_file.hpp"
+#include "microrov/io/csv_table.hpp"
 #include "microrov/report/figure.hpp"
 #include "microrov/vehicle/record.hpp"
 
@@ -33,47 +32,17 @@ struct LogTable {
   }
 };
 
+// The log's columns by name (io::CsvTable: comment and blank lines before the header are
+// skipped); only the columns the survey uses are parsed, an empty field is NaN.
 LogTable read_log(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open for reading");
-  std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(path + ": empty (a station log's header row is expected)");
-  std::vector<std::string> header;
-  {
-    std::stringstream ss(line);
-    for (std::string h; std::getline(ss, h, ',');) header.push_back(h);
-  }
+  const io::CsvTable table = io::CsvTable::read(path);
   static const char* required[] = {"t", "depth_m", "depth_sp_m", "north_m", "east_m", "turbidity_ntu", "turbidity_status"};
-  for (const char* r : required)
-    if (std::find(header.begin(), header.end(), r) == header.end())
-      throw std::runtime_error(fmt::format("{}:1: no column '{}' (a `microrov station` log is expected)", path, r));
+  static const char* optional[] = {"north_true_m", "east_true_m", "turbidity_true_ntu"};
   LogTable t;
-  std::vector<std::vector<double>*> col;
-  for (const std::string& h : header) col.push_back(&t.columns[h]);
-  std::size_t line_no = 1;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line.empty()) continue;
-    std::size_t field = 0, start = 0;
-    for (std::size_t i = 0; i <= line.size(); ++i) {
-      if (i < line.size() && line[i] != ',') continue;
-      if (field >= header.size())
-        throw std::runtime_error(fmt::format("{}:{}: more than the header's {} fields", path, line_no, header.size()));
-      double v = na;
-      if (i > start) {
-        const auto [p, ec] = std::from_chars(line.data() + start, line.data() + i, v);
-        if (ec != std::errc() || p != line.data() + i || !std::isfinite(v))
-          throw std::runtime_error(fmt::format("{}:{}: column '{}': '{}' is not a finite number", path, line_no, header[field],
-                                               line.substr(start, i - start)));
-      }
-      col[field]->push_back(v);
-      ++field;
-      start = i + 1;
-    }
-    if (field != header.size())
-      throw std::runtime_error(fmt::format("{}:{}: {} fields, the header has {} (a cut-off row?)", path, line_no, field, header.size()));
-    ++t.rows;
-  }
+  for (const char* r : required) t.columns[r] = table.numbers(table.require(r, " (a `microrov station` log is expected)"), io::EmptyField::nan);
+  for (const char* o : optional)
+    if (const auto c = table.find(o)) t.columns[o] = table.numbers(*c, io::EmptyField::nan);
+  t.rows = table.rows();
   if (t.rows == 0) throw std::runtime_error(path + ": no rows after the header");
   return t;
 }

@@ -1,11 +1,12 @@
 #include "microrov/sysid/id_data.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
+#include <optional>
+
+#include "microrov/io/csv_table.hpp"
 
 namespace microrov::sysid {
 
@@ -15,33 +16,6 @@ std::string fmt_g(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.10g", v);
   return buf;
-}
-
-std::string trim(std::string_view s) {
-  std::size_t a = 0, b = s.size();
-  while (a < b && (s[a] == ' ' || s[a] == '\t')) ++a;
-  while (b > a && (s[b - 1] == ' ' || s[b - 1] == '\t' || s[b - 1] == '\r')) --b;
-  if (b - a >= 2 && s[a] == '"' && s[b - 1] == '"') {
-    ++a;
-    --b;
-  }
-  return std::string(s.substr(a, b - a));
-}
-
-std::vector<std::string_view> split_fields(std::string_view line, char delim) {
-  std::vector<std::string_view> f;
-  std::size_t start = 0;
-  for (std::size_t i = 0; i <= line.size(); ++i) {
-    if (i == line.size() || line[i] == delim) {
-      f.push_back(line.substr(start, i - start));
-      start = i + 1;
-    }
-  }
-  return f;
-}
-
-bool blank(std::string_view line) {
-  return std::all_of(line.begin(), line.end(), [](char c) { return c == ' ' || c == '\t' || c == '\r'; });
 }
 
 void check_finite(const std::vector<double>& v, const std::string& what, const std::string& where) {
@@ -93,140 +67,167 @@ std::string unit_from_name(const std::string& column) {
   return "";
 }
 
+TimeUnit parse_time_unit(const std::string& name) {
+  if (name == "s") return TimeUnit::s;
+  if (name == "ms") return TimeUnit::ms;
+  if (name == "us") return TimeUnit::us;
+  throw std::invalid_argument("unknown time unit '" + name + "' (use s, ms or us)");
+}
+
+const char* to_string(TimeUnit u) {
+  switch (u) {
+    case TimeUnit::s: return "s";
+    case TimeUnit::ms: return "ms";
+    case TimeUnit::us: return "us";
+  }
+  return "?";
+}
+
+double seconds_per(TimeUnit u) {
+  switch (u) {
+    case TimeUnit::s: return 1.0;
+    case TimeUnit::ms: return 1e-3;
+    case TimeUnit::us: return 1e-6;
+  }
+  return 1.0;
+}
+
+namespace {
+
+double median(std::vector<double> v) {
+  const std::size_t m = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m), v.end());
+  const double hi = v[m];
+  if (v.size() % 2 == 1) return hi;
+  return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m)));
+}
+
+// x sampled at the increasing times t, linearly interpolated at the grid's times (within t).
+std::vector<double> interpolate(const std::vector<double>& t, const std::vector<double>& x, const std::vector<double>& grid) {
+  std::vector<double> out(grid.size());
+  std::size_t j = 0;
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    const double g = grid[k];
+    while (j + 2 < t.size() && t[j + 1] < g) ++j;
+    const double w = std::clamp((g - t[j]) / (t[j + 1] - t[j]), 0.0, 1.0);
+    out[k] = x[j] + w * (x[j + 1] - x[j]);
+  }
+  return out;
+}
+
+// "1 %", "0.5 %": a fraction for messages.
+std::string pct(double fraction) { return fmt_g(100.0 * fraction) + " %"; }
+
+// The hint for a time column whose interval is a thousand (a million) times too long.
+std::string unit_hint(double interval_s, TimeUnit unit) {
+  if (unit != TimeUnit::s || !(interval_s > 1.0)) return "";
+  return interval_s > 1000.0 ? " (microseconds? give --time-unit us)" : " (milliseconds? give --time-unit ms)";
+}
+
+}  // namespace
+
 IdData read_csv(const std::string& path, const std::vector<std::string>& inputs, const std::string& output,
-                const CsvOptions& opt) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw DataError(path + ": cannot open for reading");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  if (f.bad()) throw DataError(path + ": read failed");
-  std::string text = ss.str();
-  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // UTF-8 byte-order mark
+                const CsvOptions& opt, CsvReport* report) {
   if (inputs.empty()) throw DataError(path + ": no input column given");
   if (!(opt.ts >= 0.0) || !std::isfinite(opt.ts)) throw DataError(path + ": the given sample time must be positive");
-
-  std::vector<std::string_view> lines;
-  {
-    std::string_view all(text);
-    std::size_t start = 0;
-    for (std::size_t i = 0; i <= all.size(); ++i)
-      if (i == all.size() || all[i] == '\n') {
-        lines.push_back(all.substr(start, i - start));
-        start = i + 1;
-      }
-  }
-  std::size_t header_line = 0;
-  while (header_line < lines.size() && blank(lines[header_line])) ++header_line;
-  if (header_line == lines.size()) throw DataError(path + ": file is empty (a header row is expected)");
-
-  std::vector<std::string> header;
-  for (std::string_view h : split_fields(lines[header_line], opt.delimiter)) header.push_back(trim(h));
-  auto find_column = [&](const std::string& name, bool required) -> std::ptrdiff_t {
-    std::ptrdiff_t found = -1;
-    for (std::size_t i = 0; i < header.size(); ++i) {
-      if (header[i] != name) continue;
-      if (found >= 0) throw DataError(path + ":" + std::to_string(header_line + 1) + ": column '" + name + "' appears twice in the header");
-      found = static_cast<std::ptrdiff_t>(i);
-    }
-    if (found < 0 && required) {
-      std::string names;
-      for (const std::string& h : header) names += (names.empty() ? "" : ", ") + h;
-      throw DataError(path + ": no column '" + name + "' (the header has: " + names + ")");
-    }
-    return found;
-  };
-
-  std::vector<std::size_t> in_col;
-  for (const std::string& name : inputs) in_col.push_back(static_cast<std::size_t>(find_column(name, true)));
-  const auto out_col = static_cast<std::size_t>(find_column(output, true));
-  for (std::size_t i = 0; i < inputs.size(); ++i) {
-    if (in_col[i] == out_col) throw DataError(path + ": column '" + output + "' cannot be both input and output");
-    for (std::size_t j = 0; j < i; ++j)
-      if (in_col[j] == in_col[i]) throw DataError(path + ": input column '" + inputs[i] + "' is given twice");
-  }
-  const std::ptrdiff_t t_col = opt.time_column.empty() ? -1 : find_column(opt.time_column, false);
-  if (t_col < 0 && opt.ts <= 0.0)
-    throw DataError(path + ": no time column '" + opt.time_column + "'; give the sample time instead");
-
+  if (!(opt.jitter_tolerance >= 0.0 && opt.jitter_tolerance < 1.0))
+    throw DataError(path + ": the jitter tolerance must be a fraction in [0, 1)");
+  CsvReport rep;
   IdData d;
-  d.source = path;
-  d.u.assign(inputs.size(), {});
-  d.input_names = inputs;
-  for (const std::string& n : inputs) d.input_units.push_back(unit_from_name(n));
-  d.output_name = output;
-  d.output_unit = unit_from_name(output);
   std::vector<double> t;
-
-  auto parse = [&](std::string_view field, std::size_t line_no, std::size_t col) {
-    const std::string s = trim(field);
-    const std::string loc = path + ":" + std::to_string(line_no) + ": column '" + header[col] + "' (field " +
-                            std::to_string(col + 1) + ")";
-    if (s.empty()) throw DataError(loc + " is empty");
-    double v = 0.0;
-    const char* first = s.data();
-    const char* last = s.data() + s.size();
-    if (*first == '+') ++first;
-    const auto [ptr, ec] = std::from_chars(first, last, v);
-    if (ec == std::errc::result_out_of_range) throw DataError(loc + ": '" + s + "' is out of range");
-    if (ec != std::errc() || ptr != last) throw DataError(loc + ": '" + s + "' is not a number");
-    if (!std::isfinite(v)) throw DataError(loc + ": '" + s + "' is not a finite number");
-    return v;
-  };
-
-  std::size_t first_data_line = 0;
-  for (std::size_t li = header_line + 1; li < lines.size(); ++li) {
-    if (blank(lines[li])) continue;
-    const std::size_t line_no = li + 1;
-    if (first_data_line == 0) first_data_line = line_no;
-    const std::vector<std::string_view> fields = split_fields(lines[li], opt.delimiter);
-    if (fields.size() != header.size())
-      throw DataError(path + ":" + std::to_string(line_no) + ": " + std::to_string(fields.size()) +
-                      " fields, the header has " + std::to_string(header.size()));
-    for (std::size_t i = 0; i < inputs.size(); ++i) d.u[i].push_back(parse(fields[in_col[i]], line_no, in_col[i]));
-    d.y.push_back(parse(fields[out_col], line_no, out_col));
-    if (t_col >= 0) {
-      const auto tc = static_cast<std::size_t>(t_col);
-      const double tk = parse(fields[tc], line_no, tc);
-      if (!t.empty() && !(tk > t.back()))
-        throw DataError(path + ":" + std::to_string(line_no) + ": column '" + header[tc] + "': time " + fmt_g(tk) +
-                        " s does not increase (previous sample " + fmt_g(t.back()) + " s)");
-      t.push_back(tk);
+  try {
+    io::CsvReadOptions ro;
+    ro.delimiter = opt.delimiter;
+    const io::CsvTable table = io::CsvTable::read(path, ro);
+    std::vector<std::size_t> in_col;
+    for (const std::string& name : inputs) in_col.push_back(table.require(name));
+    const std::size_t out_col = table.require(output);
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+      if (in_col[i] == out_col) throw DataError(path + ": column '" + output + "' cannot be both input and output");
+      for (std::size_t j = 0; j < i; ++j)
+        if (in_col[j] == in_col[i]) throw DataError(path + ": input column '" + inputs[i] + "' is given twice");
     }
-  }
-  const std::size_t n = d.y.size();
-  if (n < 2) throw DataError(path + ": " + std::to_string(n) + " data rows; at least 2 are needed");
+    const std::optional<std::size_t> t_col = opt.time_column.empty() ? std::nullopt : table.find(opt.time_column);
+    if (!t_col && opt.ts <= 0.0)
+      throw DataError(table.where_header() +
+                      (opt.time_column.empty() ? std::string("no time column given")
+                                               : "no time column '" + opt.time_column + "' (the header has: " + table.header_list() + ")") +
+                      ": give the sample time (--ts SECONDS) or name the time column (--time COLUMN)");
 
-  if (t_col >= 0) {
-    const double first = t[1] - t[0];
-    // Printed times carry rounding; a real gap or jitter is far larger than 0.1 % of the step.
-    const double tol = 1e-3 * first;
-    for (std::size_t k = 1; k < n; ++k) {
-      const double step = t[k] - t[k - 1];
-      if (std::abs(step - first) > tol) {
-        // Report the line of the first offending sample.
-        std::size_t seen = 0, line_no = 0;
-        for (std::size_t li = header_line + 1; li < lines.size(); ++li) {
-          if (blank(lines[li])) continue;
-          if (seen++ == k) {
-            line_no = li + 1;
-            break;
-          }
-        }
-        throw DataError(path + ":" + std::to_string(line_no) + ": column '" + opt.time_column + "': sample interval " +
-                        fmt_g(step) + " s differs from the first, " + fmt_g(first) +
-                        " s (the data must be uniformly sampled; resample it first)");
+    d.source = path;
+    d.input_names = inputs;
+    for (const std::size_t c : in_col) d.u.push_back(table.numbers(c));
+    for (const std::string& n : inputs) d.input_units.push_back(unit_from_name(n));
+    d.output_name = output;
+    d.output_unit = unit_from_name(output);
+    d.y = table.numbers(out_col);
+    const std::size_t n = d.y.size();
+    rep.rows = n;
+
+    if (t_col) {
+      rep.time_column = true;
+      const std::string col = "column '" + opt.time_column + "'";
+      t = table.numbers(*t_col);
+      const double unit = seconds_per(opt.time_unit);
+      for (std::size_t k = 0; k < n; ++k) {
+        if (k > 0 && !(t[k] > t[k - 1]))
+          throw DataError(table.where_row(k) + col + ": time " + fmt_g(t[k]) + " " + to_string(opt.time_unit) +
+                          " does not increase (previous sample " + fmt_g(t[k - 1]) + " " + to_string(opt.time_unit) + ")");
       }
+      for (double& v : t) v *= unit;
+      if (n >= 2) {
+        std::vector<double> steps(n - 1);
+        for (std::size_t k = 1; k < n; ++k) steps[k - 1] = t[k] - t[k - 1];
+        const double med = median(steps);
+        rep.median_interval_s = med;
+        // Printed times carry rounding: a tolerance below 1e-6 of the step means "exactly uniform".
+        const double tol = std::max(opt.jitter_tolerance, 1e-6) * med;
+        std::size_t first_bad = 0;
+        for (std::size_t k = 1; k < n; ++k) {
+          const double j = std::abs(steps[k - 1] - med);
+          if (j > rep.max_jitter_s) {
+            rep.max_jitter_s = j;
+            rep.max_jitter_line = table.line(k);
+          }
+          if (j > tol && first_bad == 0) first_bad = k;
+        }
+        if (med > 1.0 && opt.time_unit == TimeUnit::s)
+          rep.warnings.push_back(path + ": " + col + ": the median sample interval is " + fmt_g(med) +
+                                 " s, long for a vehicle log: if the times are in milliseconds, give --time-unit ms");
+        if (first_bad != 0 && !opt.resample)
+          throw DataError(table.where_row(first_bad) + col + ": sample interval " + fmt_g(steps[first_bad - 1]) +
+                          " s differs from the median, " + fmt_g(med) + " s, by more than the jitter tolerance (" +
+                          pct(opt.jitter_tolerance) + ", --jitter-tol)" + unit_hint(med, opt.time_unit) +
+                          "; --resample puts the record on a uniform grid at the median interval (linear interpolation)");
+        if (first_bad != 0) {
+          const double h = opt.ts > 0.0 ? opt.ts : med;
+          const auto steps_on_grid = static_cast<std::size_t>(std::floor((t.back() - t.front()) / h * (1.0 + 1e-12)));
+          std::vector<double> grid(steps_on_grid + 1);
+          for (std::size_t k = 0; k < grid.size(); ++k) grid[k] = t.front() + static_cast<double>(k) * h;
+          for (auto& u : d.u) u = interpolate(t, u, grid);
+          d.y = interpolate(t, d.y, grid);
+          rep.resampled = true;
+          rep.resample_method = "linear interpolation";
+          d.ts = h;
+          d.t0 = t.front();
+        } else {
+          const double dt = (t.back() - t.front()) / static_cast<double>(n - 1);
+          if (opt.ts > 0.0 && std::abs(opt.ts - dt) > 1e-3 * dt)
+            throw DataError(path + ": " + col + " has a sample interval of " + fmt_g(dt) + " s, not the given " + fmt_g(opt.ts) +
+                            " s" + unit_hint(dt, opt.time_unit));
+          d.ts = opt.ts > 0.0 ? opt.ts : dt;
+          d.t0 = t.front();
+        }
+      }
+    } else {
+      d.ts = opt.ts;
     }
-    const double dt = (t.back() - t.front()) / static_cast<double>(n - 1);
-    if (opt.ts > 0.0 && std::abs(opt.ts - dt) > tol)
-      throw DataError(path + ": column '" + opt.time_column + "' has a sample interval of " + fmt_g(dt) +
-                      " s, not the given " + fmt_g(opt.ts) + " s");
-    d.ts = opt.ts > 0.0 ? opt.ts : dt;
-    d.t0 = t.front();
-  } else {
-    d.ts = opt.ts;
+    if (d.y.size() < 2) throw DataError(path + ": " + std::to_string(d.y.size()) + " data rows; at least 2 are needed");
+  } catch (const io::CsvError& e) {
+    throw DataError(e.what());
   }
   d.validate();
+  if (report) *report = std::move(rep);
   return d;
 }
 

@@ -281,9 +281,11 @@ TEST(Survey, BadLogsAreRefusedWithTheirLine) {
       {"", "empty"},
       {"t,depth_m\n0,1\n", "bad.csv:1: no column 'depth_sp_m'"},
       {header, "no rows after the header"},
-      {header + "0,1,1,0,0,5,0\n0.1,1,1,0,0,abc,0\n", "bad.csv:3: column 'turbidity_ntu': 'abc' is not a finite number"},
+      {header + "0,1,1,0,0,5,0\n0.1,1,1,0,0,abc,0\n", "bad.csv:3: column 'turbidity_ntu' (field 6): 'abc' is not a number"},
       {header + "0,1,1,0,0,5,0\n0.1,1,1,0\n", "bad.csv:3: 4 fields, the header has 7"},
-      {header + "0,1,1,0,0,nan,0\n", "bad.csv:2: column 'turbidity_ntu': 'nan' is not a finite number"},
+      {header + "0,1,1,0,0,nan,0\n", "bad.csv:2: column 'turbidity_ntu' (field 6): 'nan' is not a finite number"},
+      // Comment lines before the header shift the lines the messages name.
+      {"# pool test\n\n" + header + "0,1,1,0,0,5,0\n0.1,1,1,0,0,x,0\n", "bad.csv:5: column 'turbidity_ntu' (field 6): 'x' is not a number"},
   };
   for (const Case& c : cases) {
     const std::string path = write_file(dir + "/bad.csv", c.text);

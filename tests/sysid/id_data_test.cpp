@@ -94,18 +94,20 @@ TEST(ReadCsv, BadDataNamesFileLineAndColumn) {
 
   p = write("gap.csv", hdr + "0,1,2\n0.02,1,2\n0.04,1,2\n0.10,1,2\n0.12,1,2\n");
   const std::string gap = error_of([&] { read_csv(p, {"u"}, "y"); });
-  EXPECT_EQ(gap.rfind(p + ":5: column 't': sample interval 0.06 s differs from the first, 0.02 s", 0), 0u) << gap;
-  EXPECT_NE(gap.find("resample"), std::string::npos);
+  EXPECT_EQ(gap.rfind(p + ":5: column 't': sample interval 0.06 s differs from the median, 0.02 s, by more than the jitter "
+                      "tolerance (1 %, --jitter-tol)", 0), 0u) << gap;
+  EXPECT_NE(gap.find("--resample"), std::string::npos);
 
   p = write("col.csv", hdr + "0,1,2\n");
-  EXPECT_EQ(error_of([&] { read_csv(p, {"u_yaw"}, "y"); }), p + ": no column 'u_yaw' (the header has: t, u, y)");
+  EXPECT_EQ(error_of([&] { read_csv(p, {"u_yaw"}, "y"); }), p + ":1: no column 'u_yaw' (the header has: t, u, y)");
   EXPECT_EQ(error_of([&] { read_csv(p, {"u"}, "u"); }), p + ": column 'u' cannot be both input and output");
 
   p = write("short.csv", hdr + "0,1,2\n");
   EXPECT_EQ(error_of([&] { read_csv(p, {"u"}, "y"); }), p + ": 1 data rows; at least 2 are needed");
 
   p = write("notime.csv", "u,y\n1,2\n3,4\n");
-  EXPECT_EQ(error_of([&] { read_csv(p, {"u"}, "y"); }), p + ": no time column 't'; give the sample time instead");
+  EXPECT_EQ(error_of([&] { read_csv(p, {"u"}, "y"); }), p + ":1: no time column 't' (the header has: u, y): give the sample "
+                                                        "time (--ts SECONDS) or name the time column (--time COLUMN)");
 
   p = write("ts.csv", hdr + "0,1,2\n0.02,1,2\n0.04,1,2\n");
   CsvOptions o;
@@ -115,6 +117,121 @@ TEST(ReadCsv, BadDataNamesFileLineAndColumn) {
   EXPECT_EQ(error_of([&] { read_csv(tmp("missing.csv"), {"u"}, "y"); }), tmp("missing.csv") + ": cannot open for reading");
   EXPECT_EQ(error_of([&] { read_csv(write("blank.csv", "\n\n"), {"u"}, "y"); }),
             tmp("blank.csv") + ": file is empty (a header row is expected)");
+}
+
+TEST(ReadCsv, SkipsCommentLinesBeforeTheHeaderAndCountsThemInMessages) {
+  const std::string body = "t,u,y\n0,1,2\n0.1,-1,3\n\n0.2,1,4\n";
+  const std::string p = write("comments.csv", "# pool test, 2024-05-01\n#   tether slack\n\n" + body);
+  const IdData d = read_csv(p, {"u"}, "y");
+  EXPECT_EQ(d.y, (std::vector<double>{2, 3, 4}));
+  EXPECT_NEAR(d.ts, 0.1, 1e-12);
+  const std::string bad = write("comments_bad.csv", "# header follows\n" + body + "0.3,x,5\n");
+  EXPECT_EQ(error_of([&] { read_csv(bad, {"u"}, "y"); }), bad + ":7: column 'u' (field 2): 'x' is not a number");
+}
+
+// Times t_k = 0.02 k + jitter_k; the fields are what a logger prints.
+std::string jittered(const std::vector<double>& jitter, double (*signal)(double)) {
+  std::string s = "# jittered logger\nt,u,y\n";
+  char buf[120];
+  for (std::size_t k = 0; k < jitter.size(); ++k) {
+    const double t = 0.02 * static_cast<double>(k) + jitter[k];
+    std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g\n", t, k % 3 == 0 ? 1.0 : -1.0, signal(t));
+    s += buf;
+  }
+  return s;
+}
+
+double ramp(double t) { return 3.0 * t - 1.0; }
+double wave(double t) { return std::sin(7.0 * t) + 0.5 * t * t; }
+
+TEST(ReadCsv, AcceptsJitterWithinTheToleranceAndReportsIt) {
+  // Intervals 20 ms + (5, -7, 10, -15, 7, 3, -3) us: median 20.03 ms, and the largest error,
+  // 0.18 ms (the fourth interval), is 0.9 % of it.
+  const std::string p = write("jitter.csv", jittered({0, 0.00005, -0.00002, 0.00008, -0.00007, 0, 0.00003, 0}, ramp));
+  CsvReport rep;
+  const IdData d = read_csv(p, {"u"}, "y", {}, &rep);
+  EXPECT_EQ(d.size(), 8u);
+  EXPECT_NEAR(d.ts, 0.02, 1e-12);  // the mean interval
+  EXPECT_TRUE(rep.time_column);
+  EXPECT_FALSE(rep.resampled);
+  EXPECT_NEAR(rep.median_interval_s, 0.02003, 1e-12);
+  EXPECT_NEAR(rep.max_jitter_s, 0.00018, 1e-12);
+  EXPECT_EQ(rep.max_jitter_line, 7u);  // file line of the row that ends the worst interval
+  EXPECT_NEAR(rep.max_jitter_fraction(), 0.00018 / 0.02003, 1e-9);
+  EXPECT_TRUE(rep.warnings.empty());
+
+  // A tighter tolerance refuses the same file, naming the row.
+  CsvOptions tight;
+  tight.jitter_tolerance = 0.005;
+  const std::string e = error_of([&] { read_csv(p, {"u"}, "y", tight); });
+  EXPECT_EQ(e.rfind(p + ":7: column 't': sample interval 0.01985 s differs from the median, 0.02003 s", 0), 0u) << e;
+  EXPECT_NE(e.find("(0.5 %, --jitter-tol)"), std::string::npos) << e;
+}
+
+TEST(ReadCsv, JitterBeyondTheToleranceIsRefusedOrResampledByLinearInterpolation) {
+  // The fourth sample is 6 ms late: intervals 26 and 14 ms against the median 20 ms.
+  const std::vector<double> jitter = {0, 0, 0, 0.006, 0, 0, 0, 0, 0, 0};
+  const std::string p = write("late.csv", jittered(jitter, wave));
+  const std::string e = error_of([&] { read_csv(p, {"u"}, "y"); });
+  EXPECT_EQ(e.rfind(p + ":6: column 't': sample interval 0.026 s differs from the median, 0.02 s", 0), 0u) << e;
+  EXPECT_NE(e.find("--resample"), std::string::npos) << e;
+  EXPECT_NE(e.find("linear interpolation"), std::string::npos) << e;
+
+  CsvOptions o;
+  o.resample = true;
+  CsvReport rep;
+  const IdData d = read_csv(p, {"u"}, "y", o, &rep);
+  EXPECT_TRUE(rep.resampled);
+  EXPECT_EQ(rep.resample_method, "linear interpolation");
+  EXPECT_NEAR(rep.max_jitter_s, 0.006, 1e-12);
+  ASSERT_EQ(d.size(), 10u);  // 0 .. 0.18 s on the 20 ms grid
+  EXPECT_DOUBLE_EQ(d.ts, 0.02);
+  EXPECT_DOUBLE_EQ(d.t0, 0.0);
+  // Off the late sample the grid falls on the record's own samples; around it, on the straight
+  // line between the two samples either side.
+  std::vector<double> ts(jitter.size());
+  for (std::size_t k = 0; k < ts.size(); ++k) ts[k] = 0.02 * static_cast<double>(k) + jitter[k];
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    const double g = 0.02 * static_cast<double>(k);
+    std::size_t j = 0;
+    while (j + 2 < ts.size() && ts[j + 1] < g) ++j;
+    const double w = (g - ts[j]) / (ts[j + 1] - ts[j]);
+    EXPECT_NEAR(d.y[k], wave(ts[j]) + w * (wave(ts[j + 1]) - wave(ts[j])), 1e-12) << k;
+    if (k != 3) {
+      EXPECT_NEAR(d.y[k], wave(g), 1e-12) << k;
+    }
+  }
+  // Grid time 0.06 s lies between 0.04 s and the late 0.066 s, 0.02/0.026 of the way.
+  EXPECT_NEAR(d.y[3], wave(0.04) + (0.02 / 0.026) * (wave(0.066) - wave(0.04)), 1e-12);
+  EXPECT_GT(std::abs(d.y[3] - wave(0.06)), 1e-3);
+  // The inputs are interpolated the same way (-1 at 0.04 s, +1 at 0.066 s).
+  EXPECT_NEAR(d.u[0][3], -1.0 + (0.02 / 0.026) * 2.0, 1e-12);
+  EXPECT_EQ(d.u[0][4], -1.0);
+}
+
+TEST(ReadCsv, MillisecondsAreCaughtByAWarningAndReadWithTheirUnit) {
+  const std::string sec = write("sec.csv", "t,u,y\n0,1,0\n0.02,-1,0.5\n0.04,1,0.2\n0.06,1,0.9\n");
+  const std::string ms = write("ms.csv", "t,u,y\n0,1,0\n20,-1,0.5\n40,1,0.2\n60,1,0.9\n");
+  CsvReport rep;
+  const IdData wrong = read_csv(ms, {"u"}, "y", {}, &rep);
+  EXPECT_DOUBLE_EQ(wrong.ts, 20.0);
+  ASSERT_EQ(rep.warnings.size(), 1u);
+  EXPECT_NE(rep.warnings[0].find("--time-unit ms"), std::string::npos) << rep.warnings[0];
+  EXPECT_NE(rep.warnings[0].find(ms + ": column 't': the median sample interval is 20 s"), std::string::npos) << rep.warnings[0];
+  CsvOptions o;
+  o.time_unit = parse_time_unit("ms");
+  const IdData right = read_csv(ms, {"u"}, "y", o, &rep);
+  EXPECT_TRUE(rep.warnings.empty());
+  const IdData ref = read_csv(sec, {"u"}, "y");
+  EXPECT_NEAR(right.ts, ref.ts, 1e-15);
+  EXPECT_EQ(right.y, ref.y);
+  o.time_unit = TimeUnit::us;
+  EXPECT_NEAR(read_csv(write("us.csv", "t,u,y\n0,1,0\n20000,-1,0.5\n40000,1,0.2\n"), {"u"}, "y", o).ts, 0.02, 1e-15);
+  EXPECT_THROW(parse_time_unit("min"), std::invalid_argument);
+  // A given sample time that disagrees by a factor 1000 says which unit the times are in.
+  CsvOptions given;
+  given.ts = 0.02;
+  EXPECT_NE(error_of([&] { read_csv(ms, {"u"}, "y", given); }).find("--time-unit ms"), std::string::npos);
 }
 
 TEST(Estimators, RefuseConstantInputAndTooFewSamples) {
@@ -156,6 +273,7 @@ TEST(Detrend, RemovesMeanOrLineAndReturnsThem) {
   EXPECT_NEAR(tr.output_offset, 2.0, 1e-12);
   EXPECT_NEAR(tr.output_slope, 0.5, 1e-12);
   EXPECT_EQ(parse_detrend("mean"), DetrendType::constant);
+  EXPECT_EQ(to_string(default_detrend), std::string("mean"));  // MATLAB's detrend(data) for iddata
   EXPECT_THROW(parse_detrend("quadratic"), std::invalid_argument);
 }
 

@@ -44,20 +44,48 @@ struct IdData {
   void validate() const;
 };
 
-// Reading a telemetry CSV: a header row of column names, then one row per sample. The time
-// column must increase uniformly (it fixes ts); give ts instead when the file has no time column.
+// Reading a telemetry CSV (io::CsvTable): comment lines ('#') and blank lines before the header
+// row of column names, then one row per sample. The time column fixes ts (the mean interval) and
+// t0; give ts instead when the file has no time column.
+enum class TimeUnit { s, ms, us };
+TimeUnit parse_time_unit(const std::string& name);  // "s", "ms", "us"; throws std::invalid_argument
+const char* to_string(TimeUnit u);
+double seconds_per(TimeUnit u);  // 1, 1e-3, 1e-6
+
 struct CsvOptions {
   std::string time_column = "t";
   double ts = 0.0;  // > 0: the sample time; checked against the time column when both exist
   char delimiter = ',';
+  TimeUnit time_unit = TimeUnit::s;  // of the time column
+  // Intervals may differ from the median interval by this fraction of it (logger jitter); the
+  // record is then taken as uniform at the mean interval.
+  double jitter_tolerance = 0.01;
+  // Beyond the tolerance: put the record on a uniform grid at the median interval (or ts) by
+  // linear interpolation of every selected column, instead of refusing it.
+  bool resample = false;
+};
+
+// What reading found about the time base, for the report.
+struct CsvReport {
+  bool time_column = false;       // the record has one (else ts was given)
+  std::size_t rows = 0;           // data rows read
+  double median_interval_s = 0.0;
+  double max_jitter_s = 0.0;      // the largest |interval - median interval|
+  std::size_t max_jitter_line = 0;
+  bool resampled = false;
+  std::string resample_method;    // "linear interpolation" when resampled
+  std::vector<std::string> warnings;  // e.g. an implausibly long interval (a time in ms?)
+  double max_jitter_fraction() const { return median_interval_s > 0.0 ? max_jitter_s / median_interval_s : 0.0; }
 };
 
 // Selects the named columns. Fields of other columns are not parsed (they may be empty). Throws
 // DataError naming file, line and column for: a missing column, a row with the wrong number of
-// fields, an empty or non-numeric field, NaN/Inf, time that does not increase or is not uniform,
-// fewer than two samples, a file that cannot be read.
+// fields, an empty or non-numeric field, NaN/Inf, time that does not increase, an interval
+// beyond the jitter tolerance (unless resample), fewer than two samples, a file that cannot be
+// read. A median interval over 1 s in a time column read as seconds adds a warning (to report)
+// suggesting milliseconds.
 IdData read_csv(const std::string& path, const std::vector<std::string>& inputs, const std::string& output,
-                const CsvOptions& opt = {});
+                const CsvOptions& opt = {}, CsvReport* report = nullptr);
 
 // Writes t, the inputs and the output (17 significant digits, so a read gives the same numbers).
 // Throws std::runtime_error if the file cannot be written.
@@ -70,6 +98,8 @@ std::string unit_from_name(const std::string& column);
 // MATLAB's detrend: remove the mean (constant) or the least-squares straight line (linear) from
 // every signal. The removed trend is returned so that results can be put back in raw units.
 enum class DetrendType { none, constant, linear };
+// The default is MATLAB's for iddata: detrend(data) subtracts each signal's mean.
+inline constexpr DetrendType default_detrend = DetrendType::constant;
 DetrendType parse_detrend(const std::string& name);  // "none", "mean"/"constant", "linear"
 const char* to_string(DetrendType t);
 
