@@ -185,7 +185,7 @@ IdData read_csv(const std::string& path, const std::vector<std::string>& inputs,
         std::size_t first_bad = 0;
         for (std::size_t k = 1; k < n; ++k) {
           const double j = std::abs(steps[k - 1] - med);
-          if (j > rep.max_jitter_s) {
+          if (j > rep.max_jitter_s + 1e-9 * med) {  // the first of equal ones (to print rounding)
             rep.max_jitter_s = j;
             rep.max_jitter_line = table.line(k);
           }
