@@ -22,7 +22,10 @@ struct IdentifyArgs {
   double ts = 0.0;
   std::string validate;
   std::string time_column = "t";
-  std::string detrend = "linear";
+  std::string detrend = sysid::to_string(sysid::default_detrend);
+  std::string time_unit = "s";
+  double jitter_tol = 0.01;
+  bool resample = false;
   std::string initial_condition = "estimate";
   std::string criterion = "aic";
   int max_iterations = 20;
@@ -143,14 +146,55 @@ std::string resid_text(const sysid::ResidResult& r) {
   return s;
 }
 
-sysid::IdData load(const std::string& path, const std::vector<std::string>& inputs, const IdentifyArgs& a,
-                   sysid::DetrendType dt, sysid::Trend& trend) {
+// A data file as read, before detrending, with what reading found about its time base.
+struct Loaded {
+  sysid::IdData raw;
+  sysid::CsvReport report;
+};
+
+Loaded load(const std::string& path, const std::vector<std::string>& inputs, const IdentifyArgs& a, sysid::TimeUnit unit) {
   sysid::CsvOptions co;
   co.time_column = a.time_column;
   co.ts = a.ts;
-  const sysid::IdData raw = sysid::downsample(sysid::read_csv(path, inputs, a.output, co), static_cast<std::size_t>(a.decimate));
-  sysid::require_excitation(raw);  // before detrending, so that a constant input is named as such
-  return sysid::detrend(raw, dt, &trend);
+  co.time_unit = unit;
+  co.jitter_tolerance = a.jitter_tol;
+  co.resample = a.resample;
+  Loaded l;
+  l.raw = sysid::downsample(sysid::read_csv(path, inputs, a.output, co, &l.report), static_cast<std::size_t>(a.decimate));
+  sysid::require_excitation(l.raw);  // before detrending, so that a constant input is named as such
+  return l;
+}
+
+json time_json(const sysid::CsvReport& r, const IdentifyArgs& a) {
+  if (!r.time_column) return nullptr;
+  return {{"column", a.time_column},
+          {"unit", a.time_unit},
+          {"median_interval_s", r.median_interval_s},
+          {"max_jitter_s", r.max_jitter_s},
+          {"max_jitter_pct", 100.0 * r.max_jitter_fraction()},
+          {"max_jitter_line", r.max_jitter_line},
+          {"jitter_tolerance_pct", 100.0 * a.jitter_tol},
+          {"resampled", r.resampled},
+          {"resample_method", r.resampled ? json(r.resample_method) : json(nullptr)}};
+}
+
+std::string time_text(const sysid::CsvReport& r, const IdentifyArgs& a) {
+  // Below a millionth of the interval, the jitter is the rounding of the printed times.
+  const std::string jitter = r.max_jitter_fraction() < 1e-6
+                                 ? std::string("uniform (to the printed digits)")
+                                 : fmt::format("largest jitter {:.3g} s ({:.3g} % of it, line {})", r.max_jitter_s,
+                                               100.0 * r.max_jitter_fraction(), r.max_jitter_line);
+  std::string s = fmt::format("column '{}' in {}: median interval {:g} s, {}; tolerance {:g} %", a.time_column, a.time_unit,
+                              r.median_interval_s, jitter, 100.0 * a.jitter_tol);
+  if (r.resampled) s += fmt::format("; resampled onto a uniform grid by {}", r.resample_method);
+  return s;
+}
+
+// Both residual tests on the estimation data: "passes both tests", "fails the ACF", ...
+std::string verdict(const sysid::ResidResult& r) {
+  if (r.acf_pass && r.ccf_pass) return "passes both residual tests";
+  if (!r.acf_pass && !r.ccf_pass) return "fails both residual tests";
+  return r.acf_pass ? "fails the CCF test" : "fails the ACF test";
 }
 
 void run(const IdentifyArgs& a) {
@@ -160,13 +204,16 @@ void run(const IdentifyArgs& a) {
   if (!(a.tolerance >= 0.0)) throw InputError("--tolerance: must be >= 0");
   if (a.max_lag < 1) throw InputError("--max-lag: must be >= 1");
   if (a.decimate < 1) throw InputError("--decimate: must be >= 1");
+  if (!(a.jitter_tol >= 0.0 && a.jitter_tol < 1.0)) throw InputError("--jitter-tol: must be a fraction in [0, 1) of the median interval");
   sysid::ModelType type;
   sysid::DetrendType dt;
+  sysid::TimeUnit unit;
   sysid::EstimateOptions opt;
   sysid::Criterion criterion;
   try {
     type = sysid::parse_model_type(a.model);
     dt = sysid::parse_detrend(a.detrend);
+    unit = sysid::parse_time_unit(a.time_unit);
     opt.initial_condition = sysid::parse_initial_condition(a.initial_condition);
     criterion = sysid::parse_criterion(a.criterion);
   } catch (const std::invalid_argument& e) {
@@ -179,11 +226,15 @@ void run(const IdentifyArgs& a) {
     throw InputError("--input: " + a.model + " models take one input");
   const std::vector<sysid::OrderRange> ranges = parse_orders(a.orders);
 
-  sysid::Trend trend, vtrend;
-  const sysid::IdData est = load(a.data, inputs, a, dt, trend);
+  const Loaded est_raw = load(a.data, inputs, a, unit);
+  const sysid::IdData est = sysid::detrend(est_raw.raw, dt);
+  std::vector<std::string> warnings = est_raw.report.warnings;
+  std::optional<Loaded> val_raw;
   std::optional<sysid::IdData> val;
   if (!a.validate.empty()) {
-    val = load(a.validate, inputs, a, dt, vtrend);
+    val_raw = load(a.validate, inputs, a, unit);
+    val = sysid::detrend(val_raw->raw, dt);
+    warnings.insert(warnings.end(), val_raw->report.warnings.begin(), val_raw->report.warnings.end());
     if (std::abs(val->ts - est.ts) > 1e-6 * est.ts)
       throw InputError(a.validate + ": sample time " + fmt::format("{:g}", val->ts) + " s differs from " + a.data + "'s " +
                        fmt::format("{:g}", est.ts) + " s");
@@ -222,6 +273,32 @@ void run(const IdentifyArgs& a) {
   sysid::ResidOptions ro;
   ro.max_lag = a.max_lag;
   const sysid::ResidResult res = sysid::resid(m, est, ro);
+
+  // The same model structure estimated with the other detrend choices: a residual verdict that
+  // depends on the choice is a property of the data's offsets and drift, not of the model.
+  struct DetrendCheck {
+    sysid::DetrendType type;
+    std::optional<sysid::ResidResult> res;
+    std::string error;
+  };
+  std::vector<DetrendCheck> checks;
+  for (const sysid::DetrendType other : {sysid::DetrendType::none, sysid::DetrendType::constant, sysid::DetrendType::linear}) {
+    if (other == dt) {
+      checks.push_back({dt, res, ""});
+      continue;
+    }
+    try {
+      const sysid::IdData d = sysid::detrend(est_raw.raw, other);
+      checks.push_back({other, sysid::resid(sysid::estimate(type, d, orders, opt), d, ro), ""});
+    } catch (const std::exception& e) {
+      checks.push_back({other, std::nullopt, e.what()});
+    }
+  }
+  for (const DetrendCheck& c : checks) {
+    if (c.type == dt || !c.res || (c.res->acf_pass && c.res->ccf_pass) == (res.acf_pass && res.ccf_pass)) continue;
+    warnings.push_back(fmt::format("the residual verdict depends on the detrend: with {} the model {}, with {} it {} (--detrend)",
+                                   sysid::to_string(dt), verdict(res), sysid::to_string(c.type), verdict(*c.res)));
+  }
 
   // Discrete and continuous forms.
   sysid::PolyModel pm = m.poly ? *m.poly : sysid::to_discrete(*m.tf, est.ts);
@@ -262,7 +339,17 @@ void run(const IdentifyArgs& a) {
   if (a.json) {
     json j;
     j["data"] = {{"file", a.data},     {"input", inputs},         {"output", a.output}, {"samples", est.size()},
-                 {"ts", est.ts},       {"detrend", sysid::to_string(dt)}, {"decimate", a.decimate}};
+                 {"ts", est.ts},       {"detrend", sysid::to_string(dt)}, {"decimate", a.decimate},
+                 {"time", time_json(est_raw.report, a)}};
+    json dcheck = json::array();
+    for (const DetrendCheck& c : checks) {
+      json x{{"detrend", sysid::to_string(c.type)}};
+      if (c.res) x.update({{"acf_pass", c.res->acf_pass}, {"ccf_pass", c.res->ccf_pass}, {"verdict", verdict(*c.res)}});
+      else x["error"] = c.error;
+      dcheck.push_back(x);
+    }
+    j["detrend_check"] = dcheck;
+    j["warnings"] = warnings;
     json model{{"type", a.model}, {"orders", orders}, {"order_names", sysid::order_names(type)}, {"ts", pm.ts},
                {"A", poly_json(pm.a)}, {"B", per_input(pm.b, false)}, {"C", poly_json(pm.c)}, {"nk", pm.nk},
                {"noise_variance", number(m.poly ? m.poly->noise_variance : m.tf->noise_variance)}};
@@ -333,6 +420,7 @@ void run(const IdentifyArgs& a) {
     if (val) {
       j["validation"] = {{"file", a.validate},
                          {"samples", val->size()},
+                         {"time", time_json(val_raw->report, a)},
                          {"fit_pct", number(vfit_sim)},
                          {"fit_pct_1step", number(vfit_1)},
                          {"resid", resid_json(*vres, inputs.size())}};
@@ -367,6 +455,7 @@ void run(const IdentifyArgs& a) {
   for (const auto& n : inputs) in_list += (in_list.empty() ? "" : ", ") + n;
   fmt::print("data        {}: {} -> {}, {} samples, Ts = {:g} s, detrend {}\n", a.data, in_list, a.output, est.size(), est.ts,
              sysid::to_string(dt));
+  if (est_raw.report.time_column) fmt::print("time        {}\n", time_text(est_raw.report, a));
   if (ranged) {
     fmt::print("order search by {} ({} candidates), best first:\n", sysid::to_string(criterion), search.size());
     for (std::size_t k = 0; k < search.size() && k < 10; ++k) {
@@ -411,8 +500,10 @@ void run(const IdentifyArgs& a) {
   fmt::print("resid       {}\n", resid_text(res));
   if (val) {
     fmt::print("validation  {}: {} simulation, {} one-step prediction\n", a.validate, pct(vfit_sim), pct(vfit_1));
+    if (val_raw->report.time_column) fmt::print("            time {}\n", time_text(val_raw->report, a));
     fmt::print("            {}\n", resid_text(*vres));
   }
+  for (const std::string& w : warnings) fmt::print("warning     {}\n", w);
 }
 
 }  // namespace
@@ -430,7 +521,15 @@ void add_identify(CLI::App& app) {
   sub->add_option("--ts", args->ts, "Sample time in seconds (needed when the file has no time column)");
   sub->add_option("--validate", args->validate, "Validation data (same columns): fit and residual tests on it");
   sub->add_option("--time", args->time_column, "Time column")->default_val("t");
-  sub->add_option("--detrend", args->detrend, "none, mean or linear (removed from both data sets)")->default_val("linear");
+  sub->add_option("--time-unit", args->time_unit, "Unit of the time column: s, ms or us")->default_val("s");
+  sub->add_option("--jitter-tol", args->jitter_tol,
+                  "Accepted time-stamp jitter, a fraction of the median interval (beyond it: refused, or --resample)")
+      ->default_val(0.01);
+  sub->add_flag("--resample", args->resample,
+                "Jitter beyond --jitter-tol: put the record on a uniform grid at the median interval by linear interpolation");
+  sub->add_option("--detrend", args->detrend,
+                  "none, mean or linear (removed from both data sets; mean, as MATLAB's detrend of iddata)")
+      ->default_val(sysid::to_string(sysid::default_detrend));
   sub->add_option("--initial-condition", args->initial_condition, "estimate or zero (armax, oe, tf)")->default_val("estimate");
   sub->add_option("--criterion", args->criterion, "Order search: aic, fpe, bic, validation, or residuals (the smallest model that passes both residual tests)")->default_val("aic");
   sub->add_option("--max-iterations", args->max_iterations, "Prediction-error search iterations")->default_val(20);
