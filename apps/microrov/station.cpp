@@ -10,6 +10,7 @@
 #include "cli_support.hpp"
 #include "microrov/station/dashboard.hpp"
 #include "microrov/station/fil_transport.hpp"
+#include "microrov/station/gains_file.hpp"
 #include "microrov/station/live_state.hpp"
 #include "microrov/station/mission.hpp"
 #include "microrov/station/serial_transport.hpp"
@@ -59,14 +60,19 @@ void run(const StationArgs& a) {
       throw InputError(e.what());
     }
   }
-  std::vector<std::pair<std::string, std::pair<double, double>>> gains;
+  std::vector<station::GainsFile> gains;
   for (const std::string& g : a.gains) {
     try {
-      gains.push_back(station::load_tune_result(g));
+      gains.push_back(station::load_gains_file(g));
     } catch (const std::runtime_error& e) {
       throw InputError(std::string("--gains: ") + e.what());
     }
   }
+  // Shown even with --quiet: they are about the input, not progress.
+  if (mission)
+    for (const std::string& w : mission->warnings) fmt::print(stderr, "microrov: warning: {}\n", w);
+  for (const station::GainsFile& g : gains)
+    for (const std::string& w : g.warnings) fmt::print(stderr, "microrov: warning: --gains: {}\n", w);
 
   vehicle::VehicleParams params = vehicle::default_params();
   if (!a.config.empty()) {
@@ -175,10 +181,10 @@ void run(const StationArgs& a) {
   if (!st.run_until([&] { return st.link().connected || stop_requested; }, 10.0) || stop_requested) {
     failure = stop_requested ? "interrupted" : "no HEARTBEAT from the vehicle within 10 s";
   }
-  for (const auto& [axis, g] : gains) {
+  for (const station::GainsFile& g : gains) {
     if (!failure.empty()) break;
-    const std::string p = axis == "heave" ? "HV_" : "YAW_";
-    for (const auto& [id, v] : {std::pair{p + "KP", g.first}, {p + "KI", g.second}}) {
+    const std::string p = g.axis == "heave" ? "HV_" : "YAW_";
+    for (const auto& [id, v] : {std::pair{p + "KP", g.kp}, {p + "KI", g.ki}}) {
       if (!st.apply_param(id, static_cast<float>(v))) {
         failure = fmt::format("--gains: {} = {} was not kept by the vehicle", id, v);
         break;
@@ -275,7 +281,7 @@ void add_station(CLI::App& app) {
   sub->add_option("--mission", a->mission,
                   "Run this mission (TOML): at once, or from the dashboard's Start with --http; the exit code says whether it completed");
   sub->add_option("--log", a->log_dir, "Directory for the logs (a new name each run)")->default_val("logs");
-  sub->add_option("--gains", a->gains, "Apply a `microrov tune --json` result (repeatable), confirmed by PARAM_VALUE");
+  sub->add_option("--gains", a->gains, "Apply a `microrov tune --json` or `microrov design --json` result (repeatable), confirmed by PARAM_VALUE");
   sub->add_option("--save-params", a->save_params, "Read every parameter back at the end and save them (JSON)");
   sub->add_option("--duration", a->duration, "Seconds to run (after the mission, if any); 0: until Ctrl-C");
   sub->add_option("--speed", a->speed,

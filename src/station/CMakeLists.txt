@@ -4,6 +4,7 @@ add_library(microrov_station
   dead_reckoning.cpp
   fil_scenario.cpp
   fil_transport.cpp
+  gains_file.cpp
   live_state.cpp
   mission.cpp
   serial_transport.cpp

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <toml++/toml.h>
 
+#include "microrov/station/gains_file.hpp"
 #include "microrov/station/station.hpp"
 
 namespace microrov::station {
@@ -53,8 +54,9 @@ std::string resolve(const std::string& file, const std::string& mission_path) {
   return (std::filesystem::path(mission_path).parent_path() / p).string();
 }
 
-// [kp, ki] inline or a tune result's file name.
-std::pair<double, double> gains(const toml::table& t, const char* key, const Where& w, const std::string& mission_path) {
+// [kp, ki] inline or the file name of a tune or design result.
+std::pair<double, double> gains(const toml::table& t, const char* key, const Where& w, const std::string& mission_path,
+                                std::vector<std::string>& warnings) {
   const toml::node& n = *t.get(key);
   const Where at{w.path, line_of(n)};
   if (const toml::array* a = n.as_array()) {
@@ -64,11 +66,17 @@ std::pair<double, double> gains(const toml::table& t, const char* key, const Whe
     return {*kp, *ki};
   }
   if (const std::optional<std::string> f = n.value<std::string>()) {
-    const auto [axis, g] = load_tune_result(resolve(*f, mission_path));
-    if (axis != key) at.fail(fmt::format("'{}': {} tunes the {} loop", key, *f, axis));
-    return g;
+    GainsFile g;
+    try {
+      g = load_gains_file(resolve(*f, mission_path));
+    } catch (const std::runtime_error& e) {
+      at.fail(fmt::format("'{}': {}", key, e.what()));
+    }
+    if (g.axis != key) at.fail(fmt::format("'{}': {} holds gains for the {} loop", key, *f, g.axis));
+    for (const std::string& why : g.warnings) warnings.push_back(fmt::format("{}:{}: {}", at.path, at.line, why));
+    return {g.kp, g.ki};
   }
-  at.fail(fmt::format("'{}' must be [kp, ki] or a `microrov tune --json` file", key));
+  at.fail(fmt::format("'{}' must be [kp, ki] or a `microrov tune --json` or `microrov design --json` file", key));
 }
 
 const std::map<std::string, std::set<std::string>>& allowed_keys() {
@@ -90,7 +98,7 @@ const std::map<std::string, std::set<std::string>>& allowed_keys() {
   return k;
 }
 
-MissionStep parse_step(const toml::table& t, const Where& w, const std::string& mission_path) {
+MissionStep parse_step(const toml::table& t, const Where& w, const std::string& mission_path, std::vector<std::string>& warnings) {
   MissionStep s;
   s.line = w.line;
   s.action = text(t, "action", w, true);
@@ -140,8 +148,8 @@ MissionStep parse_step(const toml::table& t, const Where& w, const std::string& 
     if (!v) w.fail("'param' needs a value");
     s.value = *v;
   } else if (a == "gains") {
-    if (t.get("heave")) s.heave_gains = gains(t, "heave", w, mission_path);
-    if (t.get("yaw")) s.yaw_gains = gains(t, "yaw", w, mission_path);
+    if (t.get("heave")) s.heave_gains = gains(t, "heave", w, mission_path, warnings);
+    if (t.get("yaw")) s.yaw_gains = gains(t, "yaw", w, mission_path, warnings);
     s.ff = number(t, "ff", w);
     if (!s.heave_gains && !s.yaw_gains && !s.ff) w.fail("'gains' needs heave, yaw or ff");
   } else if (a == "experiment") {
@@ -196,25 +204,6 @@ MissionStep parse_step(const toml::table& t, const Where& w, const std::string& 
 
 }  // namespace
 
-std::pair<std::string, std::pair<double, double>> load_tune_result(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open for reading");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::runtime_error(path + ": not JSON: " + e.what());
-  }
-  try {
-    const std::string axis = j.at("settings").at("axis").get<std::string>();
-    const double kp = j.at("best").at("kp").get<double>(), ki = j.at("best").at("ki").get<double>();
-    if (axis != "heave" && axis != "yaw") throw std::runtime_error("settings.axis must be heave or yaw");
-    return {axis, {kp, ki}};
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(path + ": not a `microrov tune --json` result (best.kp, best.ki, settings.axis): " + e.what());
-  }
-}
-
 Mission load_mission(const std::string& path) {
   toml::table root;
   try {
@@ -236,7 +225,7 @@ Mission load_mission(const std::string& path) {
     const toml::table* t = n.as_table();
     const Where w{path, line_of(n)};
     if (!t) w.fail("a step must be a table ([[step]])");
-    MissionStep s = parse_step(*t, w, path);
+    MissionStep s = parse_step(*t, w, path, m.warnings);
     if (s.at) {
       if (*s.at < last_at) w.fail(fmt::format("'at' = {} s comes before an earlier step's {} s", *s.at, last_at));
       last_at = *s.at;

@@ -180,6 +180,35 @@ TEST(StationCli, AKilledStationLosesAtMostTheLast100ms) {
   EXPECT_LE(t_end, t0 + elapsed + 0.15);
 }
 
+// --gains takes what `microrov tune --json` and `microrov design --json` print, and the vehicle
+// keeps those gains.
+TEST(StationCli, GainsFromTuneAndFromDesign) {
+  const std::string dir = temp_dir("gains");
+  const auto tune = run_cli("tune --axis heave --agents 8 --iterations 4 --runs 1 --json");
+  ASSERT_EQ(tune.exit_code, 0) << tune.err;
+  std::ofstream(dir + "/tune.json") << tune.out;
+  const auto design = run_cli("design --axis yaw --grid 20 --json");
+  ASSERT_EQ(design.exit_code, 0) << design.err;
+  std::ofstream(dir + "/design.json") << design.out;
+  const auto r = run_cli("station --sim --duration 1 --gains " + dir + "/tune.json --gains " + dir + "/design.json --log " + dir +
+                         "/log --save-params " + dir + "/params.json --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json p = nlohmann::json::parse(slurp(dir + "/params.json"));
+  const nlohmann::json t = nlohmann::json::parse(tune.out), d = nlohmann::json::parse(design.out);
+  EXPECT_FLOAT_EQ(p.at("HV_KP").get<float>(), t["best"]["kp"].get<float>());
+  EXPECT_FLOAT_EQ(p.at("HV_KI").get<float>(), t["best"]["ki"].get<float>());
+  EXPECT_FLOAT_EQ(p.at("YAW_KP").get<float>(), d["gains"]["kp"].get<float>());
+  EXPECT_FLOAT_EQ(p.at("YAW_KI").get<float>(), d["gains"]["ki"].get<float>());
+  // A design file without its gains: the file and the keys, exit 2, one line.
+  std::ofstream(dir + "/bad.json") << R"({"method": "mprl", "axis": "yaw", "gains": {"kp": 1}})";
+  const auto bad = run_cli("station --sim --duration 1 --gains " + dir + "/bad.json --log " + dir + "/log");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--gains: " + dir + "/bad.json: key 'gains.ki' not found (a `microrov design --json` result has axis, gains.kp and gains.ki)"),
+            std::string::npos)
+      << bad.err;
+  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+}
+
 TEST(StationCli, BadInputExitsTwoNamingTheCulprit) {
   const std::string dir = temp_dir("bad");
   struct Case {
@@ -192,7 +221,7 @@ TEST(StationCli, BadInputExitsTwoNamingTheCulprit) {
       {"station --sim --fil --log " + dir, "choose one of --port DEVICE, --sim or --fil"},
       {"station --port /nonexistent/ttyUSB9 --log " + dir, "--port: /nonexistent/ttyUSB9: cannot open"},
       {"station --sim --mission " + dir + "/bad.toml --log " + dir, "bad.toml:1: unknown action 'fly'"},
-      {"station --sim --gains " + dir + "/gains.json --log " + dir, "gains.json: not a `microrov tune --json` result"},
+      {"station --sim --gains " + dir + "/gains.json --log " + dir, "gains.json: keys 'settings.axis', 'best.ki' not found"},
       {"station --fil --elf " + dir + "/none.elf --log " + dir, "none.elf: no such file"},
       {"station --sim --duration -1 --log " + dir, "--duration"},
   };

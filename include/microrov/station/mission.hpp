@@ -64,13 +64,13 @@ struct Mission {
   std::string name;
   std::string path;
   std::vector<MissionStep> steps;
+  // "FILE:LINE: ..." for what loads but deserves a look (a deprecated key, gains a design
+  // could not make meet its specs); the caller shows them.
+  std::vector<std::string> warnings;
 };
 
 // Throws std::runtime_error "FILE:LINE: ..." for a malformed mission or gains file.
 Mission load_mission(const std::string& path);
-
-// The gains of a `microrov tune --json` result: (kp, ki) and the axis it names.
-std::pair<std::string, std::pair<double, double>> load_tune_result(const std::string& path);
 
 struct MissionResult {
   bool completed = false;
