@@ -19,6 +19,7 @@ namespace {
 struct DesignArgs {
   std::string method = "mprl";
   std::string axis = "heave";
+  bool axis_given = false, force_axis = false;
   ModelChoice model;
   std::string kp_range, ki_range;
   unsigned grid = 60;
@@ -39,9 +40,10 @@ nlohmann::json verdict_json(const control::AxisVerdict& v, bool pm_rule) {
           {"all_time_domain", v.stable && v.peak_time && v.overshoot && v.settling_time}, {"phase_margin_rule_this_axis", pm_rule}};
 }
 
-void run(const DesignArgs& a) {
+void run(DesignArgs a) {
   if (a.method != "mprl") throw InputError("--method: '" + a.method + "' is not supported (use mprl)");
   if (a.grid < 2 || a.grid > 400) throw InputError("--grid: between 2 and 400 points per gain");
+  settle_axis(a.model, a.axis, a.axis_given, a.force_axis);
   const lti::TransferFunction plant = plant_for(a.model, a.axis);
   const bool heave = a.axis == "heave";
   tune::MprlOptions o;
@@ -102,7 +104,8 @@ void add_design(CLI::App& app) {
   auto args = std::make_shared<DesignArgs>();
   CLI::App* sub = app.add_subcommand("design", "Design PI gains by the multi-parameter root locus (Section 5)");
   sub->add_option("--method", args->method, "mprl")->default_val("mprl");
-  sub->add_option("--axis", args->axis, "heave or yaw")->default_val("heave");
+  CLI::Option* axis = sub->add_option("--axis", args->axis, "heave or yaw (default: the model's loop, else heave)")->default_val("heave");
+  sub->add_flag("--force-axis", args->force_axis, "Use the model on --axis even when it models the other loop");
   sub->add_option("--model", args->model.model, "Built-in plant, or an identified model's JSON (default: paper:heave or paper:yaw)");
   sub->add_option("--num", args->model.num, "Plant numerator, descending powers of s");
   sub->add_option("--den", args->model.den, "Plant denominator, descending powers of s");
@@ -110,7 +113,10 @@ void add_design(CLI::App& app) {
   sub->add_option("--ki-range", args->ki_range, "LO,HI of the ki grid");
   sub->add_option("--grid", args->grid, "Grid points per gain")->default_val(60);
   sub->add_flag("--json", args->json, "Print one JSON object (with the grid and the spec contours)");
-  sub->callback([args] { run(*args); });
+  sub->callback([args, axis] {
+    args->axis_given = axis->count() > 0;
+    run(*args);
+  });
 }
 
 }  // namespace microrov::cli

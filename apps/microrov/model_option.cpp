@@ -60,6 +60,38 @@ void check_axis(const std::string& axis) {
   if (axis != "heave" && axis != "yaw") throw InputError("--axis: '" + axis + "' is not one of heave, yaw");
 }
 
+std::optional<std::string> model_axis(const ModelChoice& m) {
+  if (m.num_given || m.den_given || !m.num.empty() || !m.den.empty() || m.model.empty()) return std::nullopt;
+  if (!ends_with(m.model, ".json")) {
+    const auto pm = vehicle::find_paper_model(m.model);
+    if (!pm || pm->axis.empty()) return std::nullopt;
+    return pm->axis;
+  }
+  std::ifstream f(m.model);
+  const nlohmann::json j = nlohmann::json::parse(f, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("data") || !j["data"].is_object()) return std::nullopt;
+  const auto out = j["data"].find("output");
+  if (out == j["data"].end() || !out->is_string()) return std::nullopt;
+  if (*out == "depth_m") return std::string("heave");
+  if (*out == "yaw_rad") return std::string("yaw");
+  return std::nullopt;
+}
+
+void settle_axis(const ModelChoice& m, std::string& axis, bool axis_given, bool force) {
+  check_axis(axis);
+  const std::optional<std::string> of_model = model_axis(m);
+  if (!of_model || *of_model == axis) return;
+  if (!axis_given) {
+    axis = *of_model;
+    return;
+  }
+  if (force) return;
+  const std::string why = ends_with(m.model, ".json") ? fmt::format("its output is {} (data.output)", *of_model == "heave" ? "depth_m" : "yaw_rad")
+                                                      : vehicle::find_paper_model(m.model)->description;
+  throw InputError(fmt::format("--model {} is a {} model ({}) but --axis is {}: give --axis {}, or --force-axis to use it on the {} loop anyway",
+                               m.model, *of_model, why, axis, *of_model, axis));
+}
+
 lti::TransferFunction plant_from(const ModelChoice& m) {
   const bool num = m.num_given || !m.num.empty(), den = m.den_given || !m.den.empty();
   if (num || den) {

@@ -18,6 +18,7 @@ namespace {
 
 struct TuneArgs {
   std::string axis = "heave";
+  bool axis_given = false, force_axis = false;
   ModelChoice model;
   std::string algorithm = "mpa";
   unsigned agents = 50, iterations = 50, runs = 10;
@@ -44,7 +45,8 @@ nlohmann::json campaign_json(const tune::CampaignResult& r, bool with_convergenc
           {"stats", {{"mean", r.mean}, {"std", r.std}, {"worst", r.worst}}}};
 }
 
-void run(const TuneArgs& a) {
+void run(TuneArgs a) {
+  settle_axis(a.model, a.axis, a.axis_given, a.force_axis);
   const lti::TransferFunction plant = plant_for(a.model, a.axis);
   tune::CampaignSettings s;
   s.algorithm = a.algorithm;
@@ -156,7 +158,8 @@ void run(const TuneArgs& a) {
 void add_tune(CLI::App& app) {
   auto args = std::make_shared<TuneArgs>();
   CLI::App* sub = app.add_subcommand("tune", "Tune the PI gains of one loop with MPA or a pagmo peer (Table 3)");
-  sub->add_option("--axis", args->axis, "heave or yaw")->default_val("heave");
+  CLI::Option* axis = sub->add_option("--axis", args->axis, "heave or yaw (default: the model's loop, else heave)")->default_val("heave");
+  sub->add_flag("--force-axis", args->force_axis, "Use the model on --axis even when it models the other loop");
   sub->add_option("--model", args->model.model, "Built-in plant, or an identified model's JSON (default: paper:heave or paper:yaw)");
   sub->add_option("--num", args->model.num, "Plant numerator, descending powers of s");
   sub->add_option("--den", args->model.den, "Plant denominator, descending powers of s");
@@ -173,7 +176,10 @@ void add_tune(CLI::App& app) {
   sub->add_option("--config", args->config, "Vehicle TOML for the nonlinear evaluator");
   sub->add_flag("--convergence", args->convergence, "Include each run's convergence curve in --json");
   sub->add_flag("--json", args->json, "Print one JSON object");
-  sub->callback([args] { run(*args); });
+  sub->callback([args, axis] {
+    args->axis_given = axis->count() > 0;
+    run(*args);
+  });
 }
 
 }  // namespace microrov::cli

@@ -16,11 +16,11 @@ TransferFunction paper_coupled_armax() {
 
 const std::vector<PaperModel>& paper_models() {
   static const std::vector<PaperModel> models{
-      {"paper:heave", "depth z / vertical thrust F_t, eq 30", paper_heave()},
-      {"paper:yaw", "yaw psi / differential thrust F_diff, eq 29", paper_yaw()},
-      {"paper:coupled-tf", "yaw psi / vertical thrust F_t, transfer-function model, eq 17", paper_coupled_tf()},
+      {"paper:heave", "depth z / vertical thrust F_t, eq 30", paper_heave(), "heave"},
+      {"paper:yaw", "yaw psi / differential thrust F_diff, eq 29", paper_yaw(), "yaw"},
+      {"paper:coupled-tf", "yaw psi / vertical thrust F_t, transfer-function model, eq 17", paper_coupled_tf(), "yaw"},
       {"paper:coupled-armax", "yaw psi / vertical thrust F_t, ARMAX(3,2,2,1) in continuous form, eq 28",
-       paper_coupled_armax()},
+       paper_coupled_armax(), "yaw"},
   };
   return models;
 }

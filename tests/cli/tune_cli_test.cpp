@@ -1,6 +1,9 @@
 // The `microrov tune` and `microrov design` CLI contract.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "run_cli.hpp"
@@ -56,6 +59,45 @@ TEST(TuneCli, AllAlgorithmsAndExplicitPlant) {
   EXPECT_EQ(j["algorithms"][0]["algorithm"], "mpa");
   EXPECT_EQ(j["settings"]["model"], "custom");
   EXPECT_EQ(run_cli("tune --model nothing.json --runs 1").exit_code, 2);
+}
+
+// A model knows its loop: a built-in's, or an identified model's output column. --axis of the
+// other loop is refused (the model, its loop and the way out), --force-axis overrides, and
+// without --axis the model's loop is taken.
+TEST(TuneCli, AModelOfTheOtherLoopIsRefusedUnlessForced) {
+  const std::string fast = " --agents 8 --iterations 2 --runs 1";
+  auto r = run_cli("tune --model paper:yaw --axis heave" + fast);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--model paper:yaw is a yaw model"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("but --axis is heave: give --axis yaw, or --force-axis"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  r = run_cli("tune --model paper:yaw --axis heave --force-axis --json" + fast);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out)["settings"]["axis"], "heave");
+  r = run_cli("tune --model paper:coupled-tf --json" + fast);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out)["settings"]["axis"], "yaw");
+  EXPECT_EQ(json::parse(r.out)["settings"]["bounds"][0], 50.0);
+  EXPECT_EQ(run_cli("tune --model paper:heave --axis heave" + fast).exit_code, 0);
+
+  // An identified model: its data.output says the loop.
+  const std::string dir = ::testing::TempDir() + "microrov-tune-axis-" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/yaw-id.json") << R"({"data": {"file": "log.csv", "input": ["u_yaw"], "output": "yaw_rad"},
+    "model": {"continuous": {"num": [0.01068], "den": [1, 1.563, 0.3512], "iodelay": 0}}})";
+  r = run_cli("tune --model " + dir + "/yaw-id.json --axis heave" + fast);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("yaw-id.json is a yaw model (its output is yaw_rad (data.output)) but --axis is heave"), std::string::npos) << r.err;
+  r = run_cli("tune --model " + dir + "/yaw-id.json --json" + fast);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out)["settings"]["axis"], "yaw");
+
+  // design squares them the same way.
+  r = run_cli("design --model paper:heave --axis yaw --grid 5");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--model paper:heave is a heave model"), std::string::npos) << r.err;
+  EXPECT_EQ(run_cli("design --model paper:heave --axis yaw --force-axis --grid 5").exit_code, 0);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(DesignCli, MprlGivesGainsVerdictsAndContours) {

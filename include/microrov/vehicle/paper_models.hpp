@@ -14,6 +14,7 @@ struct PaperModel {
   std::string name;         // e.g. "paper:heave"
   std::string description;  // what it relates, and where it is printed
   lti::TransferFunction tf;
+  std::string axis;         // the loop of its output: "heave" (depth z) or "yaw" (psi)
 };
 
 lti::TransferFunction paper_heave();        // eq 30: z / F_t
