@@ -113,8 +113,8 @@ void run(const StationArgs& a) {
   // dashboard (an operator watching) in real time.
   so.speed = a.speed >= 0.0 ? a.speed : ((mission || a.duration > 0.0) && a.http.empty() ? 0.0 : 1.0);
   station::Station st(*t, so);
-  station::TelemetryLog log(a.log_dir, t->truth().has_value());
-  st.set_log(&log);
+  // Created once every check has passed: a refused start leaves nothing in --log.
+  std::unique_ptr<station::TelemetryLog> log;
   std::unique_ptr<station::UdpRelay> relay;
   if (!a.udp.empty()) {
     relay = std::make_unique<station::UdpRelay>(a.udp);  // std::invalid_argument: exit 2
@@ -146,6 +146,8 @@ void run(const StationArgs& a) {
       throw InputError(std::string("--http: ") + e.what());
     }
   }
+  log = std::make_unique<station::TelemetryLog>(a.log_dir, t->truth().has_value());
+  st.set_log(log.get());
   stop_requested = false;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -167,12 +169,12 @@ void run(const StationArgs& a) {
         if (c.at("run").get<bool>()) mission_requested = status.state != "running";
         else mission_stop = true;
       } else {
-        log.event(st.now(), station::apply_command(st, c));
+        log->event(st.now(), station::apply_command(st, c));
       }
     }
     live.update(st, status, events);
   });
-  say(fmt::format("station on {}; logging to {}", t->describe(), log.csv_path()));
+  say(fmt::format("station on {}; logging to {}", t->describe(), log->csv_path()));
   if (relay) say(fmt::format("relaying the vehicle's MAVLink to udp:{} (answers come back from port {})", relay->target(), relay->local_port()));
   if (dash) say("dashboard at " + dash->url());
 
@@ -244,10 +246,10 @@ void run(const StationArgs& a) {
                         {"resets", fil->resets()},
                         {"emulated_s_per_wall_s", fil->emulated_s_per_wall_s()}};
   }
-  nlohmann::json written = log.close(meta);
+  nlohmann::json written = log->close(meta);
   if (!a.survey.empty()) {
     // The survey product from this run's log (the last set, after a reboot).
-    const station::SurveyResult sr = station::make_survey(log.csv_path(), a.survey);
+    const station::SurveyResult sr = station::make_survey(log->csv_path(), a.survey);
     written["survey"] = sr.summary;
     if (!a.quiet && !a.json) say(fmt::format("survey: {} readings ({} at a rail, {} below zero, {} missing), {} profile bins, track {:.1f} m -> {}",
                                              sr.readings, sr.rail, sr.below_zero, sr.missing, sr.profile.size(), sr.track_length_m, a.survey));
@@ -258,7 +260,7 @@ void run(const StationArgs& a) {
     fmt::print("link: {} frames received, {} lost, {} CRC errors, {} bytes dropped, {} sent; latency {:.1f} ms mean, {:.1f} ms max ({} replies); {} link losses\n",
                lr.frames, lr.lost, lr.crc_errors, lr.bytes_dropped, lr.sent, lr.latency_mean_ms, lr.latency_max_ms,
                lr.latency_samples, lr.link_losses);
-    fmt::print("log: {} ({} rows), {}\n", log.csv_path(), log.rows(), log.tlog_path());
+    fmt::print("log: {} ({} rows), {}\n", log->csv_path(), log->rows(), log->tlog_path());
     if (written.contains("firmware")) {
       const nlohmann::json& c = written["firmware"]["control_step_cycles"];
       fmt::print("firmware: control step max {} cycles, mean {:.0f} ({} steps); {} resets\n", c["max"].get<std::uint64_t>(),

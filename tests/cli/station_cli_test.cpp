@@ -209,6 +209,39 @@ TEST(StationCli, GainsFromTuneAndFromDesign) {
   EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
 }
 
+// The log files are created once every start-up check has passed: a refused start leaves the
+// log folder as it was (and creates none), a normal run writes both files.
+TEST(StationCli, ARefusedStartLeavesNoLogFiles) {
+  const std::string dir = temp_dir("refused");
+  const std::string log = dir + "/log";
+  fs::create_directories(log);
+  std::ofstream(log + "/earlier.txt") << "kept\n";
+  const std::string refused[] = {
+      "--http 0.0.0.0:0",                       // another host without --token
+      "--http 127.0.0.1:8080 --assets " + dir,  // no page in the assets directory
+      "--udp 'no.such.host.invalid:14550'",
+      "--http 'x:y'",
+  };
+  for (const std::string& extra : refused) {
+    for (const std::string& where : {log, dir + "/new-log"}) {
+      const auto r = run_cli("station --sim --duration 1 --log " + where + " " + extra);
+      EXPECT_EQ(r.exit_code, 2) << extra << "\n" << r.err;
+    }
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(log)) names.push_back(e.path().filename().string());
+    EXPECT_EQ(names, std::vector<std::string>{"earlier.txt"}) << extra;
+    EXPECT_FALSE(fs::exists(dir + "/new-log")) << extra;
+  }
+  const auto ok = run_cli("station --sim --duration 1 --quiet --log " + log);
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const std::vector<std::string> csv = files_with(log, ".csv"), tlog = files_with(log, ".tlog");
+  ASSERT_EQ(csv.size(), 1u);
+  ASSERT_EQ(tlog.size(), 1u);
+  EXPECT_GT(lines_of(slurp(csv[0])).size(), 5u) << "a header and rows";
+  EXPECT_GT(fs::file_size(tlog[0]), 100u);
+  EXPECT_EQ(files_with(log, ".json").size(), 1u);
+}
+
 TEST(StationCli, BadInputExitsTwoNamingTheCulprit) {
   const std::string dir = temp_dir("bad");
   struct Case {
