@@ -85,18 +85,32 @@ const std::map<std::string, std::set<std::string>>& allowed_keys() {
       {"disarm", {}},
       {"mode", {"mode"}},
       {"setpoint", {"depth", "yaw"}},
-      {"wait", {"seconds"}},
-      {"wait_until", {"depth", "yaw", "tolerance", "timeout"}},
+      {"wait", {"duration_s"}},
+      {"wait_until", {"depth", "yaw", "tolerance", "timeout_s"}},
       {"param", {"name", "value"}},
       {"gains", {"heave", "yaw", "ff"}},
       {"experiment", {"profile", "axis", "amplitude", "step_s", "duration_s", "seed"}},
       {"save_params", {"file"}},
       {"surge", {"surge"}},
-      {"leg", {"heading_deg", "duration_s", "surge", "depth", "turn_tolerance_deg", "turn_timeout", "settle_s"}},
-      {"profile", {"from", "to", "step", "dwell_s", "tolerance", "timeout", "heading_deg"}},
+      {"leg", {"heading_deg", "duration_s", "surge", "depth", "turn_tolerance_deg", "turn_timeout_s", "settle_s"}},
+      {"profile", {"from", "to", "step", "dwell_s", "tolerance", "timeout_s", "heading_deg"}},
   };
   return k;
 }
+
+// Keys renamed to the convention (a span of time in seconds ends in _s): the old name still
+// reads, with a warning; giving both is an error.
+struct Renamed {
+  const char* action;
+  const char* old_name;
+  const char* name;
+};
+constexpr Renamed renamed_keys[] = {
+    {"wait", "seconds", "duration_s"},
+    {"wait_until", "timeout", "timeout_s"},
+    {"leg", "turn_timeout", "turn_timeout_s"},
+    {"profile", "timeout", "timeout_s"},
+};
 
 MissionStep parse_step(const toml::table& t, const Where& w, const std::string& mission_path, std::vector<std::string>& warnings) {
   MissionStep s;
@@ -109,11 +123,24 @@ MissionStep parse_step(const toml::table& t, const Where& w, const std::string& 
     for (const auto& [k, v] : kinds) names += (names.empty() ? "" : ", ") + k;
     w.fail(fmt::format("unknown action '{}' (one of: {})", s.action, names));
   }
+  // The name a key has in this step's file: its deprecated one when the file uses that.
+  std::map<std::string, const char*> spelled;
   for (const auto& [key, node] : t) {
     const std::string k(key.str());
-    if (k != "action" && k != "at" && !it->second.count(k))
-      Where{w.path, line_of(node)}.fail(fmt::format("'{}' is not a key of action '{}'", k, s.action));
+    if (k == "action" || k == "at" || it->second.count(k)) continue;
+    const Renamed* r = nullptr;
+    for (const Renamed& x : renamed_keys)
+      if (s.action == x.action && k == x.old_name) r = &x;
+    const Where at{w.path, line_of(node)};
+    if (!r) at.fail(fmt::format("'{}' is not a key of action '{}'", k, s.action));
+    if (t.get(r->name)) at.fail(fmt::format("'{}' and '{}' are one key (the old and the new name): give only '{}'", k, r->name, r->name));
+    spelled[r->name] = r->old_name;
+    warnings.push_back(fmt::format("{}:{}: '{}' is deprecated in action '{}': use '{}'", at.path, at.line, k, s.action, r->name));
   }
+  auto key = [&](const char* name) {
+    const auto sp = spelled.find(name);
+    return sp == spelled.end() ? name : sp->second;
+  };
   s.at = number(t, "at", w);
   if (s.at && *s.at < 0.0) w.fail("'at' must be >= 0 s");
   const std::string& a = s.action;
@@ -134,13 +161,13 @@ MissionStep parse_step(const toml::table& t, const Where& w, const std::string& 
     if (s.depth && (*s.depth < 0.0 || *s.depth > 30.0)) w.fail("depth must be within 0 .. 30 m");
     if (a == "wait_until") {
       s.tolerance = number(t, "tolerance", w).value_or(0.05);
-      s.timeout = number(t, "timeout", w).value_or(30.0);
-      if (!(s.tolerance > 0.0) || !(s.timeout > 0.0)) w.fail("tolerance and timeout must be > 0");
+      s.timeout_s = number(t, key("timeout_s"), w).value_or(30.0);
+      if (!(s.tolerance > 0.0) || !(s.timeout_s > 0.0)) w.fail("tolerance and timeout_s must be > 0");
     }
   } else if (a == "wait") {
-    const std::optional<double> sec = number(t, "seconds", w);
-    if (!sec || *sec < 0.0) w.fail("'wait' needs seconds >= 0");
-    s.seconds = *sec;
+    const std::optional<double> sec = number(t, key("duration_s"), w);
+    if (!sec || *sec < 0.0) w.fail("'wait' needs duration_s >= 0");
+    s.duration_s = *sec;
   } else if (a == "param") {
     s.name = text(t, "name", w, true);
     if (s.name.empty() || s.name.size() > 16) w.fail("'name' must be 1 to 16 characters");
@@ -180,10 +207,10 @@ MissionStep parse_step(const toml::table& t, const Where& w, const std::string& 
     s.depth = number(t, "depth", w);
     if (s.depth && (*s.depth < 0.0 || *s.depth > 30.0)) w.fail("depth must be within 0 .. 30 m");
     s.turn_tolerance_deg = number(t, "turn_tolerance_deg", w).value_or(5.0);
-    s.turn_timeout = number(t, "turn_timeout", w).value_or(30.0);
+    s.turn_timeout_s = number(t, key("turn_timeout_s"), w).value_or(30.0);
     s.settle_s = number(t, "settle_s", w).value_or(3.0);
-    if (!(s.turn_tolerance_deg > 0.0) || !(s.turn_timeout > 0.0) || s.settle_s < 0.0)
-      w.fail("turn_tolerance_deg and turn_timeout must be > 0, settle_s >= 0");
+    if (!(s.turn_tolerance_deg > 0.0) || !(s.turn_timeout_s > 0.0) || s.settle_s < 0.0)
+      w.fail("turn_tolerance_deg and turn_timeout_s must be > 0, settle_s >= 0");
   } else if (a == "profile") {
     const std::optional<double> from = number(t, "from", w), to = number(t, "to", w);
     if (!from || !to) w.fail("'profile' needs from and to (m)");
@@ -193,9 +220,9 @@ MissionStep parse_step(const toml::table& t, const Where& w, const std::string& 
     s.step = number(t, "step", w).value_or(0.2);
     s.dwell_s = number(t, "dwell_s", w).value_or(10.0);
     s.tolerance = number(t, "tolerance", w).value_or(0.05);
-    s.timeout = number(t, "timeout", w).value_or(30.0);
-    if (!(s.step > 0.0) || s.dwell_s < 0.0 || !(s.tolerance > 0.0) || !(s.timeout > 0.0))
-      w.fail("step, tolerance and timeout must be > 0 and dwell_s >= 0");
+    s.timeout_s = number(t, key("timeout_s"), w).value_or(30.0);
+    if (!(s.step > 0.0) || s.dwell_s < 0.0 || !(s.tolerance > 0.0) || !(s.timeout_s > 0.0))
+      w.fail("step, tolerance and timeout_s must be > 0 and dwell_s >= 0");
     if (std::abs(s.to - s.from) / s.step > 1000.0) w.fail("more than 1000 levels: make step larger");
     s.heading_deg = number(t, "heading_deg", w);
   }
@@ -205,11 +232,13 @@ MissionStep parse_step(const toml::table& t, const Where& w, const std::string& 
 }  // namespace
 
 Mission load_mission(const std::string& path) {
+  if (!std::ifstream(path)) throw std::runtime_error(path + ": cannot open for reading");
   toml::table root;
   try {
     root = toml::parse_file(path);
   } catch (const toml::parse_error& e) {
-    throw std::runtime_error(fmt::format("{}:{}: {}", path, e.source().begin.line, e.description()));
+    const auto line = e.source().begin.line;  // 0 when the error has no place in the file
+    throw std::runtime_error(line > 0 ? fmt::format("{}:{}: {}", path, line, e.description()) : fmt::format("{}: {}", path, e.description()));
   }
   Mission m;
   m.path = path;
@@ -312,14 +341,14 @@ MissionResult run_mission(Station& st, const Mission& m, const std::function<boo
       next_resend = st.now();  // now
       run_until([] { return true; }, 0.0);
     } else if (a == "wait") {
-      wait_for(s.seconds);
+      wait_for(s.duration_s);
     } else if (a == "wait_until") {
       auto near = [&] {
         const VehicleState& v = st.vehicle();
         if (s.depth) return depth_within(*s.depth, s.tolerance);
         return v.attitude && std::abs(static_cast<double>(v.attitude->yaw) - *s.yaw) <= s.tolerance;
       };
-      if (!run_until(near, s.timeout)) return fail(fmt::format("not within {} of the target after {} s", s.tolerance, s.timeout));
+      if (!run_until(near, s.timeout_s)) return fail(fmt::format("not within {} of the target after {} s", s.tolerance, s.timeout_s));
     } else if (a == "param") {
       if (!st.apply_param(s.name, static_cast<float>(s.value))) return fail(fmt::format("{} = {} not kept by the vehicle", s.name, s.value));
     } else if (a == "gains") {
@@ -360,9 +389,9 @@ MissionResult run_mission(Station& st, const Mission& m, const std::function<boo
         else if (near_since < 0.0) near_since = st.now();
         return near && st.now() - near_since >= s.settle_s;
       };
-      if (!run_until(settled, s.turn_timeout))
+      if (!run_until(settled, s.turn_timeout_s))
         return fail(fmt::format("heading and depth did not settle within {} deg of {} deg and 5 cm of {} m in {} s",
-                                s.turn_tolerance_deg, *s.heading_deg, depth_sp.value_or(std::nanf("")), s.turn_timeout));
+                                s.turn_tolerance_deg, *s.heading_deg, depth_sp.value_or(std::nanf("")), s.turn_timeout_s));
       st.annotate(fmt::format("leg {}: surge {} for {} s", legs, s.surge, s.duration_s));
       set_surge(s.surge);
       wait_for(s.duration_s);
@@ -380,8 +409,8 @@ MissionResult run_mission(Station& st, const Mission& m, const std::function<boo
         depth_sp = static_cast<float>(level);
         next_resend = st.now();
         st.annotate(fmt::format("profile {}: level {:.3f} m", casts, level));
-        if (!run_until([&] { return depth_within(level, s.tolerance); }, s.timeout))
-          return fail(fmt::format("not within {} m of the level {:.3f} m after {} s", s.tolerance, level, s.timeout));
+        if (!run_until([&] { return depth_within(level, s.tolerance); }, s.timeout_s))
+          return fail(fmt::format("not within {} m of the level {:.3f} m after {} s", s.tolerance, level, s.timeout_s));
         wait_for(s.dwell_s);
         if (stopped) break;
       }

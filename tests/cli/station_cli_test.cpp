@@ -79,7 +79,7 @@ TEST(StationCli, ScenarioOneMissionHeadlessThenIdentifyReadsTheLog) {
 
 TEST(StationCli, AFailedMissionExitsOneAndItsLogSaysWhy) {
   const std::string dir = temp_dir("fail");
-  std::ofstream(dir + "/m.toml") << "[[step]]\naction = \"arm\"\n[[step]]\naction = \"wait_until\"\ndepth = 3.0\ntimeout = 2\n";
+  std::ofstream(dir + "/m.toml") << "[[step]]\naction = \"arm\"\n[[step]]\naction = \"wait_until\"\ndepth = 3.0\ntimeout_s = 2\n";
   const auto r = run_cli("station --sim --mission " + dir + "/m.toml --log " + dir + "/log --quiet");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("m.toml:3: step 'wait_until': not within 0.05 of the target after 2 s"), std::string::npos) << r.err;
@@ -240,6 +240,19 @@ TEST(StationCli, ARefusedStartLeavesNoLogFiles) {
   EXPECT_GT(lines_of(slurp(csv[0])).size(), 5u) << "a header and rows";
   EXPECT_GT(fs::file_size(tlog[0]), 100u);
   EXPECT_EQ(files_with(log, ".json").size(), 1u);
+}
+
+// A mission with a deprecated key runs, with the warning on stderr even with --quiet; a missing
+// mission file is named without a line.
+TEST(StationCli, DeprecatedMissionKeyWarnsAndAMissingMissionIsNamed) {
+  const std::string dir = temp_dir("deprecated");
+  std::ofstream(dir + "/m.toml") << "[[step]]\naction = \"wait\"\nseconds = 1\n";
+  auto r = run_cli("station --sim --mission " + dir + "/m.toml --log " + dir + "/log --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "microrov: warning: " + dir + "/m.toml:3: 'seconds' is deprecated in action 'wait': use 'duration_s'\n");
+  r = run_cli("station --sim --mission " + dir + "/none.toml --log " + dir + "/log");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "microrov: " + dir + "/none.toml: cannot open for reading\n");
 }
 
 TEST(StationCli, BadInputExitsTwoNamingTheCulprit) {

@@ -44,7 +44,7 @@ action = "wait_until"
 at = 25.0
 depth = 1.0
 tolerance = 0.05
-timeout = 5.0
+timeout_s = 5.0
 [[step]]
 action = "disarm"
 )";
@@ -334,7 +334,77 @@ TEST(Mission, BadFilesAreRefusedWithTheirLine) {
       EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
     }
   }
-  EXPECT_THROW(load_mission(dir + "/none.toml"), std::runtime_error);
+  // A missing file: no line to give.
+  try {
+    load_mission(dir + "/none.toml");
+    ADD_FAILURE() << "a missing mission was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), (dir + "/none.toml: cannot open for reading").c_str());
+  }
+}
+
+// Spans of time in seconds end in _s (wait's duration_s, the timeouts' timeout_s and
+// turn_timeout_s); the old names still read, each with a warning naming its line and the new
+// name, and giving both is refused.
+TEST(Mission, DeprecatedKeyNamesStillReadWithAWarning) {
+  const std::string dir = temp_dir("deprecated");
+  const Mission m = load_mission(write_mission(dir, R"([[step]]
+action = "wait"
+seconds = 2.5
+[[step]]
+action = "wait_until"
+depth = 1.0
+timeout = 7
+[[step]]
+action = "leg"
+heading_deg = 90
+duration_s = 5
+turn_timeout = 12
+[[step]]
+action = "profile"
+from = 0.5
+to = 1.0
+timeout = 9
+[[step]]
+action = "wait"
+duration_s = 1.5
+)"));
+  ASSERT_EQ(m.steps.size(), 5u);
+  EXPECT_EQ(m.steps[0].duration_s, 2.5);
+  EXPECT_EQ(m.steps[1].timeout_s, 7.0);
+  EXPECT_EQ(m.steps[2].turn_timeout_s, 12.0);
+  EXPECT_EQ(m.steps[3].timeout_s, 9.0);
+  EXPECT_EQ(m.steps[4].duration_s, 1.5);
+  ASSERT_EQ(m.warnings.size(), 4u);
+  EXPECT_EQ(m.warnings[0], dir + "/mission.toml:3: 'seconds' is deprecated in action 'wait': use 'duration_s'");
+  EXPECT_EQ(m.warnings[1], dir + "/mission.toml:7: 'timeout' is deprecated in action 'wait_until': use 'timeout_s'");
+  EXPECT_EQ(m.warnings[2], dir + "/mission.toml:12: 'turn_timeout' is deprecated in action 'leg': use 'turn_timeout_s'");
+  EXPECT_EQ(m.warnings[3], dir + "/mission.toml:17: 'timeout' is deprecated in action 'profile': use 'timeout_s'");
+  // The new names: no warning; both names: refused; an old name elsewhere is just unknown.
+  EXPECT_TRUE(load_mission(write_mission(dir, "[[step]]\naction = \"wait\"\nduration_s = 1\n")).warnings.empty());
+  const std::pair<const char*, const char*> refused[] = {
+      {"[[step]]\naction = \"wait\"\nseconds = 1\nduration_s = 1\n", "'seconds' and 'duration_s' are one key"},
+      {"[[step]]\naction = \"wait\"\nseconds = -1\n", "'wait' needs duration_s >= 0"},
+      {"[[step]]\naction = \"wait\"\nseconds = \"x\"\n", "mission.toml:3: 'seconds' must be a finite number"},
+      {"[[step]]\naction = \"wait\"\ntimeout = 1\n", "mission.toml:3: 'timeout' is not a key of action 'wait'"},
+  };
+  for (const auto& [text, message] : refused) {
+    try {
+      load_mission(write_mission(dir, text));
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+}
+
+// Every shipped mission loads without a warning.
+TEST(Mission, ShippedMissionsUseTheCurrentKeyNames) {
+  for (const auto& e : fs::directory_iterator(MICROROV_SOURCE_DIR "/data/missions")) {
+    if (e.path().extension() != ".toml") continue;
+    const Mission m = load_mission(e.path().string());
+    EXPECT_TRUE(m.warnings.empty()) << e.path() << ": " << (m.warnings.empty() ? "" : m.warnings[0]);
+  }
 }
 
 TEST(Mission, AStepTheVehicleRefusesStopsTheMissionThere) {

@@ -312,7 +312,7 @@ TEST(Mission, SurveyStepsAreCheckedWithTheirLine) {
       {"[[step]]\naction = \"leg\"\nheading_deg = 90\nduration_s = 5\nspeed = 1\n", "mission.toml:5: 'speed' is not a key of action 'leg'"},
       {"[[step]]\naction = \"profile\"\nfrom = 1\n", "'profile' needs from and to"},
       {"[[step]]\naction = \"profile\"\nfrom = 0\nto = 40\n", "from and to must be within 0 .. 30 m"},
-      {"[[step]]\naction = \"profile\"\nfrom = 0\nto = 3\nstep = 0\n", "step, tolerance and timeout must be > 0"},
+      {"[[step]]\naction = \"profile\"\nfrom = 0\nto = 3\nstep = 0\n", "step, tolerance and timeout_s must be > 0"},
       {"[[step]]\naction = \"surge\"\nsurge = -2\n", "'surge' needs surge within -1 .. 1"},
   };
   for (const Case& c : cases) {

@@ -44,7 +44,7 @@ mode = "depth_heading_hold"
 
 [[step]]
 action = "wait"
-seconds = 5.0
+duration_s = 5.0
 
 [[step]]
 action = "setpoint"
@@ -55,7 +55,7 @@ depth = 1.0
 action = "wait_until"
 depth = 1.0
 tolerance = 0.05
-timeout = 30.0
+timeout_s = 30.0
 
 [[step]]
 action = "disarm"
