@@ -10,6 +10,7 @@
 #include "cli_support.hpp"
 #include "microrov/station/dashboard.hpp"
 #include "microrov/station/fil_transport.hpp"
+#include "microrov/station/gains_file.hpp"
 #include "microrov/station/live_state.hpp"
 #include "microrov/station/mission.hpp"
 #include "microrov/station/serial_transport.hpp"
@@ -59,14 +60,19 @@ void run(const StationArgs& a) {
       throw InputError(e.what());
     }
   }
-  std::vector<std::pair<std::string, std::pair<double, double>>> gains;
+  std::vector<station::GainsFile> gains;
   for (const std::string& g : a.gains) {
     try {
-      gains.push_back(station::load_tune_result(g));
+      gains.push_back(station::load_gains_file(g));
     } catch (const std::runtime_error& e) {
       throw InputError(std::string("--gains: ") + e.what());
     }
   }
+  // Shown even with --quiet: they are about the input, not progress.
+  if (mission)
+    for (const std::string& w : mission->warnings) fmt::print(stderr, "microrov: warning: {}\n", w);
+  for (const station::GainsFile& g : gains)
+    for (const std::string& w : g.warnings) fmt::print(stderr, "microrov: warning: --gains: {}\n", w);
 
   vehicle::VehicleParams params = vehicle::default_params();
   if (!a.config.empty()) {
@@ -107,8 +113,8 @@ void run(const StationArgs& a) {
   // dashboard (an operator watching) in real time.
   so.speed = a.speed >= 0.0 ? a.speed : ((mission || a.duration > 0.0) && a.http.empty() ? 0.0 : 1.0);
   station::Station st(*t, so);
-  station::TelemetryLog log(a.log_dir, t->truth().has_value());
-  st.set_log(&log);
+  // Created once every check has passed: a refused start leaves nothing in --log.
+  std::unique_ptr<station::TelemetryLog> log;
   std::unique_ptr<station::UdpRelay> relay;
   if (!a.udp.empty()) {
     relay = std::make_unique<station::UdpRelay>(a.udp);  // std::invalid_argument: exit 2
@@ -140,6 +146,8 @@ void run(const StationArgs& a) {
       throw InputError(std::string("--http: ") + e.what());
     }
   }
+  log = std::make_unique<station::TelemetryLog>(a.log_dir, t->truth().has_value());
+  st.set_log(log.get());
   stop_requested = false;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -161,12 +169,12 @@ void run(const StationArgs& a) {
         if (c.at("run").get<bool>()) mission_requested = status.state != "running";
         else mission_stop = true;
       } else {
-        log.event(st.now(), station::apply_command(st, c));
+        log->event(st.now(), station::apply_command(st, c));
       }
     }
     live.update(st, status, events);
   });
-  say(fmt::format("station on {}; logging to {}", t->describe(), log.csv_path()));
+  say(fmt::format("station on {}; logging to {}", t->describe(), log->csv_path()));
   if (relay) say(fmt::format("relaying the vehicle's MAVLink to udp:{} (answers come back from port {})", relay->target(), relay->local_port()));
   if (dash) say("dashboard at " + dash->url());
 
@@ -175,10 +183,10 @@ void run(const StationArgs& a) {
   if (!st.run_until([&] { return st.link().connected || stop_requested; }, 10.0) || stop_requested) {
     failure = stop_requested ? "interrupted" : "no HEARTBEAT from the vehicle within 10 s";
   }
-  for (const auto& [axis, g] : gains) {
+  for (const station::GainsFile& g : gains) {
     if (!failure.empty()) break;
-    const std::string p = axis == "heave" ? "HV_" : "YAW_";
-    for (const auto& [id, v] : {std::pair{p + "KP", g.first}, {p + "KI", g.second}}) {
+    const std::string p = g.axis == "heave" ? "HV_" : "YAW_";
+    for (const auto& [id, v] : {std::pair{p + "KP", g.kp}, {p + "KI", g.ki}}) {
       if (!st.apply_param(id, static_cast<float>(v))) {
         failure = fmt::format("--gains: {} = {} was not kept by the vehicle", id, v);
         break;
@@ -238,10 +246,10 @@ void run(const StationArgs& a) {
                         {"resets", fil->resets()},
                         {"emulated_s_per_wall_s", fil->emulated_s_per_wall_s()}};
   }
-  nlohmann::json written = log.close(meta);
+  nlohmann::json written = log->close(meta);
   if (!a.survey.empty()) {
     // The survey product from this run's log (the last set, after a reboot).
-    const station::SurveyResult sr = station::make_survey(log.csv_path(), a.survey);
+    const station::SurveyResult sr = station::make_survey(log->csv_path(), a.survey);
     written["survey"] = sr.summary;
     if (!a.quiet && !a.json) say(fmt::format("survey: {} readings ({} at a rail, {} below zero, {} missing), {} profile bins, track {:.1f} m -> {}",
                                              sr.readings, sr.rail, sr.below_zero, sr.missing, sr.profile.size(), sr.track_length_m, a.survey));
@@ -252,7 +260,7 @@ void run(const StationArgs& a) {
     fmt::print("link: {} frames received, {} lost, {} CRC errors, {} bytes dropped, {} sent; latency {:.1f} ms mean, {:.1f} ms max ({} replies); {} link losses\n",
                lr.frames, lr.lost, lr.crc_errors, lr.bytes_dropped, lr.sent, lr.latency_mean_ms, lr.latency_max_ms,
                lr.latency_samples, lr.link_losses);
-    fmt::print("log: {} ({} rows), {}\n", log.csv_path(), log.rows(), log.tlog_path());
+    fmt::print("log: {} ({} rows), {}\n", log->csv_path(), log->rows(), log->tlog_path());
     if (written.contains("firmware")) {
       const nlohmann::json& c = written["firmware"]["control_step_cycles"];
       fmt::print("firmware: control step max {} cycles, mean {:.0f} ({} steps); {} resets\n", c["max"].get<std::uint64_t>(),
@@ -275,7 +283,7 @@ void add_station(CLI::App& app) {
   sub->add_option("--mission", a->mission,
                   "Run this mission (TOML): at once, or from the dashboard's Start with --http; the exit code says whether it completed");
   sub->add_option("--log", a->log_dir, "Directory for the logs (a new name each run)")->default_val("logs");
-  sub->add_option("--gains", a->gains, "Apply a `microrov tune --json` result (repeatable), confirmed by PARAM_VALUE");
+  sub->add_option("--gains", a->gains, "Apply a `microrov tune --json` or `microrov design --json` result (repeatable), confirmed by PARAM_VALUE");
   sub->add_option("--save-params", a->save_params, "Read every parameter back at the end and save them (JSON)");
   sub->add_option("--duration", a->duration, "Seconds to run (after the mission, if any); 0: until Ctrl-C");
   sub->add_option("--speed", a->speed,

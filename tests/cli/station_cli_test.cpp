@@ -79,7 +79,7 @@ TEST(StationCli, ScenarioOneMissionHeadlessThenIdentifyReadsTheLog) {
 
 TEST(StationCli, AFailedMissionExitsOneAndItsLogSaysWhy) {
   const std::string dir = temp_dir("fail");
-  std::ofstream(dir + "/m.toml") << "[[step]]\naction = \"arm\"\n[[step]]\naction = \"wait_until\"\ndepth = 3.0\ntimeout = 2\n";
+  std::ofstream(dir + "/m.toml") << "[[step]]\naction = \"arm\"\n[[step]]\naction = \"wait_until\"\ndepth = 3.0\ntimeout_s = 2\n";
   const auto r = run_cli("station --sim --mission " + dir + "/m.toml --log " + dir + "/log --quiet");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("m.toml:3: step 'wait_until': not within 0.05 of the target after 2 s"), std::string::npos) << r.err;
@@ -180,6 +180,81 @@ TEST(StationCli, AKilledStationLosesAtMostTheLast100ms) {
   EXPECT_LE(t_end, t0 + elapsed + 0.15);
 }
 
+// --gains takes what `microrov tune --json` and `microrov design --json` print, and the vehicle
+// keeps those gains.
+TEST(StationCli, GainsFromTuneAndFromDesign) {
+  const std::string dir = temp_dir("gains");
+  const auto tune = run_cli("tune --axis heave --agents 8 --iterations 4 --runs 1 --json");
+  ASSERT_EQ(tune.exit_code, 0) << tune.err;
+  std::ofstream(dir + "/tune.json") << tune.out;
+  const auto design = run_cli("design --axis yaw --grid 20 --json");
+  ASSERT_EQ(design.exit_code, 0) << design.err;
+  std::ofstream(dir + "/design.json") << design.out;
+  const auto r = run_cli("station --sim --duration 1 --gains " + dir + "/tune.json --gains " + dir + "/design.json --log " + dir +
+                         "/log --save-params " + dir + "/params.json --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json p = nlohmann::json::parse(slurp(dir + "/params.json"));
+  const nlohmann::json t = nlohmann::json::parse(tune.out), d = nlohmann::json::parse(design.out);
+  EXPECT_FLOAT_EQ(p.at("HV_KP").get<float>(), t["best"]["kp"].get<float>());
+  EXPECT_FLOAT_EQ(p.at("HV_KI").get<float>(), t["best"]["ki"].get<float>());
+  EXPECT_FLOAT_EQ(p.at("YAW_KP").get<float>(), d["gains"]["kp"].get<float>());
+  EXPECT_FLOAT_EQ(p.at("YAW_KI").get<float>(), d["gains"]["ki"].get<float>());
+  // A design file without its gains: the file and the keys, exit 2, one line.
+  std::ofstream(dir + "/bad.json") << R"({"method": "mprl", "axis": "yaw", "gains": {"kp": 1}})";
+  const auto bad = run_cli("station --sim --duration 1 --gains " + dir + "/bad.json --log " + dir + "/log");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--gains: " + dir + "/bad.json: key 'gains.ki' not found (a `microrov design --json` result has axis, gains.kp and gains.ki)"),
+            std::string::npos)
+      << bad.err;
+  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+}
+
+// The log files are created once every start-up check has passed: a refused start leaves the
+// log folder as it was (and creates none), a normal run writes both files.
+TEST(StationCli, ARefusedStartLeavesNoLogFiles) {
+  const std::string dir = temp_dir("refused");
+  const std::string log = dir + "/log";
+  fs::create_directories(log);
+  std::ofstream(log + "/earlier.txt") << "kept\n";
+  const std::string refused[] = {
+      "--http 0.0.0.0:0",                       // another host without --token
+      "--http 127.0.0.1:8080 --assets " + dir,  // no page in the assets directory
+      "--udp 'no.such.host.invalid:14550'",
+      "--http 'x:y'",
+  };
+  for (const std::string& extra : refused) {
+    for (const std::string& where : {log, dir + "/new-log"}) {
+      const auto r = run_cli("station --sim --duration 1 --log " + where + " " + extra);
+      EXPECT_EQ(r.exit_code, 2) << extra << "\n" << r.err;
+    }
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(log)) names.push_back(e.path().filename().string());
+    EXPECT_EQ(names, std::vector<std::string>{"earlier.txt"}) << extra;
+    EXPECT_FALSE(fs::exists(dir + "/new-log")) << extra;
+  }
+  const auto ok = run_cli("station --sim --duration 1 --quiet --log " + log);
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const std::vector<std::string> csv = files_with(log, ".csv"), tlog = files_with(log, ".tlog");
+  ASSERT_EQ(csv.size(), 1u);
+  ASSERT_EQ(tlog.size(), 1u);
+  EXPECT_GT(lines_of(slurp(csv[0])).size(), 5u) << "a header and rows";
+  EXPECT_GT(fs::file_size(tlog[0]), 100u);
+  EXPECT_EQ(files_with(log, ".json").size(), 1u);
+}
+
+// A mission with a deprecated key runs, with the warning on stderr even with --quiet; a missing
+// mission file is named without a line.
+TEST(StationCli, DeprecatedMissionKeyWarnsAndAMissingMissionIsNamed) {
+  const std::string dir = temp_dir("deprecated");
+  std::ofstream(dir + "/m.toml") << "[[step]]\naction = \"wait\"\nseconds = 1\n";
+  auto r = run_cli("station --sim --mission " + dir + "/m.toml --log " + dir + "/log --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "microrov: warning: " + dir + "/m.toml:3: 'seconds' is deprecated in action 'wait': use 'duration_s'\n");
+  r = run_cli("station --sim --mission " + dir + "/none.toml --log " + dir + "/log");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "microrov: " + dir + "/none.toml: cannot open for reading\n");
+}
+
 TEST(StationCli, BadInputExitsTwoNamingTheCulprit) {
   const std::string dir = temp_dir("bad");
   struct Case {
@@ -192,7 +267,7 @@ TEST(StationCli, BadInputExitsTwoNamingTheCulprit) {
       {"station --sim --fil --log " + dir, "choose one of --port DEVICE, --sim or --fil"},
       {"station --port /nonexistent/ttyUSB9 --log " + dir, "--port: /nonexistent/ttyUSB9: cannot open"},
       {"station --sim --mission " + dir + "/bad.toml --log " + dir, "bad.toml:1: unknown action 'fly'"},
-      {"station --sim --gains " + dir + "/gains.json --log " + dir, "gains.json: not a `microrov tune --json` result"},
+      {"station --sim --gains " + dir + "/gains.json --log " + dir, "gains.json: keys 'settings.axis', 'best.ki' not found"},
       {"station --fil --elf " + dir + "/none.elf --log " + dir, "none.elf: no such file"},
       {"station --sim --duration -1 --log " + dir, "--duration"},
   };
