@@ -236,20 +236,21 @@ Figure convergence_figure(const std::string& name, const ModeResults& m, const s
   return f;
 }
 
+// A panel of signals against time.
+Panel time_panel(const std::string& title, const std::string& ylabel) {
+  Panel p;
+  p.title = title;
+  p.ylabel = ylabel;
+  p.xlabel = "t (s)";
+  return p;
+}
+
 // The open-loop multistep experiments (the paper's Fig 5): each axis's input and response, the
 // training record solid, the validation record (another seed and step pattern) dashed.
 Figure experiments_figure(const std::string& name, const Results& r, const std::string& caption) {
   Figure f = start(name, "Open-loop multistep experiments in the virtual pool (Fig 5)", caption);
-  Panel uh, depth, uy, yaw;
-  uh.title = "(a) heave input";
-  uh.ylabel = "u_heave (command units)";
-  depth.title = "(b) depth response";
-  depth.ylabel = "depth (m)";
-  uy.title = "(c) yaw input";
-  uy.ylabel = "u_yaw (command units)";
-  yaw.title = "(d) yaw response";
-  yaw.ylabel = "yaw (rad)";
-  for (Panel* p : {&uh, &depth, &uy, &yaw}) p->xlabel = "t (s)";
+  Panel uh = time_panel("(a) heave input", "u_heave (command units)"), depth = time_panel("(b) depth response", "depth (m)");
+  Panel uy = time_panel("(c) yaw input", "u_yaw (command units)"), yaw = time_panel("(d) yaw response", "yaw (rad)");
   for (const char* part : {"train", "valid"}) {
     const std::string style = std::string(part) == "train" ? "lines" : "dashed";
     const std::string label = std::string(part) == "train" ? "training" : "validation";
@@ -276,16 +277,8 @@ Figure scenario_figure(const std::string& name, const Results& r, int scenario, 
                    scenario == 1 ? "Scenario I: heave steps, yaw held at 0 (nonlinear vehicle)"
                                  : "Scenario II: yaw steps, depth held (nonlinear vehicle)",
                    caption);
-  Panel depth, uh, yaw, uy;
-  depth.title = "(a) depth";
-  depth.ylabel = "depth (m)";
-  uh.title = "(b) heave control effort";
-  uh.ylabel = "u_heave (command units)";
-  yaw.title = "(c) yaw";
-  yaw.ylabel = "yaw (rad)";
-  uy.title = "(d) yaw control effort";
-  uy.ylabel = "u_yaw (command units)";
-  for (Panel* p : {&depth, &uh, &yaw, &uy}) p->xlabel = "t (s)";
+  Panel depth = time_panel("(a) depth", "depth (m)"), uh = time_panel("(b) heave control effort", "u_heave (command units)");
+  Panel yaw = time_panel("(c) yaw", "yaw (rad)"), uy = time_panel("(d) yaw control effort", "u_yaw (command units)");
   const vehicle::Record* first = nullptr;
   for (const ScenarioRun& run : r.scenarios) {
     if (run.scenario != scenario) continue;

@@ -2,6 +2,8 @@
 // margins, the file forms agreeing with each other and with the SISO analysis, and one-line errors
 // naming the file and the field.
 #include <gtest/gtest.h>
+
+#include <ostream>
 #include <unistd.h>
 
 #include <algorithm>
@@ -227,6 +229,9 @@ struct BadRobust {
   const char* extra;       // more arguments
   const char* message;     // must appear in the one-line error
 };
+
+// gtest prints a parameter in test listings: by its name, not as raw bytes.
+void PrintTo(const BadRobust& b, std::ostream* os) { *os << b.name; }
 
 class RobustCliBadInput : public ::testing::TestWithParam<BadRobust> {};
 
