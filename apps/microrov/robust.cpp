@@ -56,13 +56,6 @@ std::string form_text(const std::string& form) {
   return form == "state_space" ? "state space" : form == "transfer_matrix" ? "transfer matrix (realised minimally)" : "diagonal PI";
 }
 
-void require_well_posed(const lti::StateSpace& p, const lti::StateSpace& k, const std::string& who) {
-  const Eigen::Index m = p.outputs();
-  const Eigen::FullPivLU<Eigen::MatrixXd> lu(Eigen::MatrixXd::Identity(m, m) + p.d * k.d);
-  if (!lu.isInvertible() || lu.rcond() < 1e-12)
-    throw InputError(who + ": the loop is not well posed: I + D_P D_K is singular (an algebraic loop with no solution)");
-}
-
 Loop from_files(const RobustArgs& a) {
   if (!a.vehicle_options_given.empty())
     throw InputError(a.vehicle_options_given.front() + ": an option of the built-in vehicle; not with --plant/--controller");
@@ -80,7 +73,6 @@ Loop from_files(const RobustArgs& a) {
     throw InputError(k.form == "pi" ? fmt::format("{}: the PI form is continuous, {} has ts {:g}", a.controller, a.plant, p.model.ts)
                                     : fmt::format("{}: ts is {:g}, {} has ts {:g}: the plant and the controller must share one sample time",
                                                   a.controller, k.model.ts, a.plant, p.model.ts));
-  require_well_posed(p.model, k.model, a.plant + ", " + a.controller);
   Loop l{p.model, k.model, {}, json::object(), {}};
   for (Eigen::Index i = 0; i < n; ++i) l.channels.push_back(std::to_string(i + 1));
   l.inputs["plant"] = model_size(p.model);
@@ -241,8 +233,8 @@ void run(const RobustArgs& a) {
   lti::LoopRobustness r;
   try {
     r = lti::robustness(l.plant, l.controller, skew);
-  } catch (const std::domain_error& e) {
-    throw InputError(std::string("the loop cannot be analysed: ") + e.what());
+  } catch (const std::domain_error& e) {  // I + D_P D_K singular: the loop is not well posed
+    throw InputError((a.plant.empty() ? std::string("the loop") : a.plant + ", " + a.controller) + ": " + e.what());
   }
   if (a.json) {
     json j = l.inputs;
