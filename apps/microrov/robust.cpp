@@ -157,7 +157,8 @@ Loop from_vehicle(const RobustArgs& a) {
 
 constexpr const char* multiloop_note =
     "alpha = 1 / mu_upper_bound: mu's D-scaling upper bound over frequency, so alpha is a guaranteed margin "
-    "(exact for up to three channels); mu_lower_bound is the spectral-radius bound at the same frequency";
+    "(the bound's infimum equals mu for up to three channels; it is found exactly for two, by descent for more); "
+    "mu_lower_bound is the spectral-radius bound at the same frequency";
 
 json multiloop_json(const lti::MultiloopMargin& m) {
   json j = disk_margin_json(m.margin);
