@@ -1,6 +1,8 @@
 #include "cli_support.hpp"
 
 #include <charconv>
+#include <filesystem>
+#include <iostream>
 #include <cmath>
 
 namespace microrov::cli {
@@ -30,6 +32,23 @@ std::vector<double> parse_numbers(const std::string& text, const std::string& wh
   flush();
   if (out.empty()) throw InputError(what + ": no coefficients given");
   return out;
+}
+
+std::string newest_file(const std::vector<std::string>& files, const std::string& what) {
+  namespace fs = std::filesystem;
+  if (files.empty()) throw InputError(what + ": a file is required");
+  if (files.size() == 1) return files.front();  // its reader names it if it cannot be read
+  std::string newest;
+  fs::file_time_type newest_time{};
+  for (const std::string& f : files) {
+    std::error_code ec;
+    const fs::file_time_type t = fs::last_write_time(f, ec);
+    if (ec) throw InputError(f + ": cannot open for reading");
+    if (newest.empty() || t > newest_time) newest = f, newest_time = t;
+  }
+  std::cerr << "microrov: warning: " << what << ": " << files.size() << " files given (a pattern matched several); using the newest, "
+            << newest << " (name one file to choose another)\n";
+  return newest;
 }
 
 nlohmann::json number(double x) {

@@ -26,6 +26,11 @@ double parse_number(const std::string& token, const std::string& what);
 // "KP,KI" as PI gains; fallback when text is empty.
 vehicle::PiGains parse_gains(const std::string& text, const std::string& what, vehicle::PiGains fallback);
 
+// One file from several (a shell pattern such as logs/station-*.csv that matched more than one
+// log): the newest by modification time, with a warning on stderr naming it and the count.
+// Throws InputError for a file that does not exist.
+std::string newest_file(const std::vector<std::string>& files, const std::string& what);
+
 nlohmann::json number(double x);                      // "inf"/"-inf" for infinities
 nlohmann::json number(const std::optional<double>& x);  // null when absent
 nlohmann::json complex_list(const lti::Roots& r);      // [[re, im], ...]

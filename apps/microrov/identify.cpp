@@ -19,6 +19,7 @@ using nlohmann::json;
 
 struct IdentifyArgs {
   std::string data, input, output, model, orders;
+  std::vector<std::string> data_files;  // --data as given: several when a pattern matched several logs
   double ts = 0.0;
   std::string validate;
   std::string time_column = "t";
@@ -511,7 +512,7 @@ void run(const IdentifyArgs& a) {
 void add_identify(CLI::App& app) {
   auto args = std::make_shared<IdentifyArgs>();
   CLI::App* sub = app.add_subcommand("identify", "Identify a model (tf, arx, armax, oe, iv4) from a telemetry CSV");
-  sub->add_option("--data", args->data, "Estimation data: CSV with a header row")->required();
+  sub->add_option("--data", args->data_files, "Estimation data: CSV with a header row (of several, the newest is used)")->required();
   sub->add_option("--input", args->input, "Input column (several, comma-separated, for arx/armax/iv4)")->required();
   sub->add_option("--output", args->output, "Output column")->required();
   sub->add_option("--model", args->model, "tf, arx, armax, oe or iv4")->required();
@@ -540,7 +541,10 @@ void add_identify(CLI::App& app) {
                   "Keep every N-th sample (no filter; for inputs held on the coarse grid, as the open-loop experiment's)")
       ->default_val(1);
   sub->add_flag("--json", args->json, "Print one JSON object");
-  sub->callback([args] { run(*args); });
+  sub->callback([args] {
+    args->data = newest_file(args->data_files, "--data");
+    run(*args);
+  });
 }
 
 }  // namespace microrov::cli

@@ -14,6 +14,7 @@ namespace {
 
 struct SurveyArgs {
   std::string log, out = "survey";
+  std::vector<std::string> logs;  // as given: several when a pattern matched several logs
   station::SurveyOptions opt;
   bool no_figures = false, json = false;
 };
@@ -59,14 +60,17 @@ void run(const SurveyArgs& a) {
 void add_survey(CLI::App& app) {
   auto a = std::make_shared<SurveyArgs>();
   CLI::App* sub = app.add_subcommand("survey", "Survey product from a station log: track, turbidity profile, figures");
-  sub->add_option("log", a->log, "The station's CSV log (microrov station --log DIR)")->required();
+  sub->add_option("log", a->logs, "The station's CSV log (microrov station --log DIR; of several, the newest is used)")->required();
   sub->add_option("--out", a->out, "Output directory")->default_val("survey");
   sub->add_option("--bin", a->opt.bin_m, "Depth bin of the profile, m")->default_val(0.1);
   sub->add_option("--settle", a->opt.settle_s, "A reading counts once the depth setpoint has stood this long, s")->default_val(5.0);
   sub->add_option("--settle-tolerance", a->opt.settle_tolerance_m, "... and the depth is this near it, m")->default_val(0.05);
   sub->add_flag("--no-figures", a->no_figures, "Write the CSV and JSON only (no gnuplot)");
   sub->add_flag("--json", a->json, "Print survey.json");
-  sub->callback([a] { run(*a); });
+  sub->callback([a] {
+    a->log = newest_file(a->logs, "log");
+    run(*a);
+  });
 }
 
 }  // namespace microrov::cli

@@ -1,6 +1,10 @@
 // The `microrov identify` CLI on simulator records: the keys of the CLI contract, the
 // cross-validation, and bad input exiting 2 with a message naming the culprit.
 #include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include <chrono>
 #include <unistd.h>
 
 #include <cmath>
@@ -247,6 +251,22 @@ TEST(IdentifyCli, WarnsWhenTheResidualVerdictDependsOnTheDetrend) {
   const json l = json::parse(run_cli("identify --data " + p + " --input u --output y --model arx --orders 1,1,1 --detrend linear --json").out);
   EXPECT_TRUE(l["resid"]["acf_pass"].get<bool>());
   EXPECT_EQ(l["warnings"].size(), 2u) << l["warnings"];
+}
+
+TEST(IdentifyCli, SeveralDataFilesTakeTheNewestWithAWarning) {
+  // `--data logs/station-*.csv` with two logs in the folder: the shell passes both.
+  namespace fs = std::filesystem;
+  const std::string older = tmp("older.csv"), newer = tmp("newer.csv");
+  fs::copy_file(record(2), older, fs::copy_options::overwrite_existing);
+  fs::copy_file(record(1), newer, fs::copy_options::overwrite_existing);
+  fs::last_write_time(older, fs::last_write_time(newer) - std::chrono::hours(1));
+  const auto r = run_cli("identify --data " + older + " " + newer + " --input u_heave --output depth_m --model arx --orders 2,2,1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out)["data"]["file"], newer);
+  EXPECT_NE(r.err.find("--data: 2 files given (a pattern matched several); using the newest, " + newer), std::string::npos) << r.err;
+  const auto missing = run_cli("identify --data " + newer + " " + tmp("gone.csv") + " --input u_heave --output depth_m --model arx --orders 2,2,1");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find(tmp("gone.csv") + ": cannot open for reading"), std::string::npos) << missing.err;
 }
 
 TEST(IdentifyCli, BadInputExitsTwoNamingTheCulprit) {
