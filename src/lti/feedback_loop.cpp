@@ -40,8 +40,7 @@ FeedbackLoop feedback_loop(const StateSpace& plant, const StateSpace& controller
   cu += controller.d * so.c;
   StateSpace ks(so.a, so.b, cu, controller.d * so.d, so.ts);
   Eigen::VectorXcd ps = poles(so);
-  bool stable = true;
-  for (const Complex& p : ps) stable = stable && (so.is_discrete() ? std::abs(p) < 1.0 : p.real() < 0.0);
+  const bool stable = is_stable(ps, so.is_discrete());
   return FeedbackLoop{si, so, std::move(to), std::move(ks), std::move(ps), stable};
 }
 

@@ -136,8 +136,7 @@ PeakGain peak_gain(const StateSpace& sys, double tol) { return peak_gain_with_po
 
 PeakGain hinfnorm(const StateSpace& sys, double tol) {
   const Eigen::VectorXcd ps = poles(sys);
-  for (const Complex& p : ps)
-    if (sys.is_discrete() ? !(std::abs(p) < 1.0) : !(p.real() < 0.0)) return {inf, std::numeric_limits<double>::quiet_NaN()};
+  if (!is_stable(ps, sys.is_discrete())) return {inf, std::numeric_limits<double>::quiet_NaN()};
   return peak_gain_with_poles(sys, tol, ps);
 }
 

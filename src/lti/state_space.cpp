@@ -43,11 +43,13 @@ Eigen::VectorXcd poles(const StateSpace& sys) {
   return es.eigenvalues();
 }
 
-bool is_stable(const StateSpace& sys) {
-  for (const Complex& p : poles(sys))
-    if (sys.is_discrete() ? !(std::abs(p) < 1.0) : !(p.real() < 0.0)) return false;
+bool is_stable(const Eigen::VectorXcd& poles, bool discrete) {
+  for (const Complex& p : poles)
+    if (discrete ? !(std::abs(p) < 1.0) : !(p.real() < 0.0)) return false;
   return true;
 }
+
+bool is_stable(const StateSpace& sys) { return is_stable(poles(sys), sys.is_discrete()); }
 
 StateSpace tf2ss(const TransferFunction& sys) {
   if (!sys.is_proper()) throw std::invalid_argument("tf2ss: model is improper (more zeros than poles)");

@@ -25,6 +25,7 @@ struct StateSpace {
 // left half-plane (continuous) or strictly inside the unit circle (discrete).
 Eigen::VectorXcd poles(const StateSpace& sys);
 bool is_stable(const StateSpace& sys);
+bool is_stable(const Eigen::VectorXcd& poles, bool discrete);  // the same test on poles already found
 
 // Controllable canonical realisation, the one MATLAB's tf2ss returns. Needs a proper model.
 StateSpace tf2ss(const TransferFunction& sys);
