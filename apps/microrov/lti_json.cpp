@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -31,6 +32,11 @@ std::string count(Eigen::Index n, const std::string& what) {
 std::string fmt_ts(double ts) { return fmt::format("{:g}", ts); }
 
 // The file's name in messages, and the field at fault.
+// Bounds on what a model file may ask for: the analysis is O(n^3) in the states per Hamiltonian,
+// so an absurd model would run for hours instead of being refused.
+constexpr std::uintmax_t max_file_bytes = 16u << 20;
+constexpr Eigen::Index max_states = 200, max_channels = 16;
+
 struct Where {
   const std::string& file;
   [[noreturn]] void fail(const std::string& what) const { throw InputError(file + ": " + what); }
@@ -108,7 +114,10 @@ lti::StateSpace transfer_matrix(const json& j, std::optional<double> ts, const W
   // One sample time for every entry: the file's ts, or else entry [0][0]'s.
   std::optional<double> ref = ts;
   std::string ref_name = "ts";
+  if (static_cast<Eigen::Index>(tf.size()) > max_channels || (tf[0].is_array() && static_cast<Eigen::Index>(tf[0].size()) > max_channels))
+    w.fail(fmt::format("tf has more than {} rows or columns; at most {} channels are analysed", max_channels, max_channels));
   std::vector<std::vector<lti::TransferFunction>> g;
+  Eigen::Index realised = 0;  // states before the minimal realisation
   for (std::size_t i = 0; i < tf.size(); ++i) {
     const std::string row = fmt::format("tf[{}]", i);
     if (!tf[i].is_array() || tf[i].empty()) w.fail(row + " is not a non-empty array of {num, den}");
@@ -134,6 +143,10 @@ lti::StateSpace transfer_matrix(const json& j, std::optional<double> ts, const W
       const lti::TransferFunction t(num, den, ets);
       if (!t.is_proper())
         w.fail(fmt::format("{} is improper (numerator degree {}, denominator degree {})", at, t.num().size() - 1, t.den().size() - 1));
+      realised += t.order();
+      if (realised > 4 * max_states)
+        w.fail(fmt::format("{}: the entries so far have {} states; at most {} (realised entry by entry) are analysed", at, realised,
+                           4 * max_states));
       entries.push_back(t);
     }
     g.push_back(std::move(entries));
@@ -172,6 +185,9 @@ std::string read_text(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw InputError(path + ": cannot read the file (it is a directory)");
+  const auto size = fs::file_size(path, ec);
+  if (!ec && size > max_file_bytes)
+    throw InputError(fmt::format("{}: {} bytes; a model file is at most {} bytes", path, size, max_file_bytes));
   std::ifstream f(path, std::ios::binary);
   if (!f) throw InputError(path + ": cannot read the file (" + std::strerror(errno) + ")");
   std::stringstream ss;
@@ -213,6 +229,10 @@ LtiFile read_lti_json(const std::string& path, bool allow_pi) {
   } else {
     w.fail(std::string("expected a state space (A, B, C, D), a transfer matrix (tf)") + (allow_pi ? " or a PI form (pi)" : ""));
   }
+  if (out.model.order() > max_states)
+    w.fail(fmt::format("{} states; at most {} are analysed", out.model.order(), max_states));
+  if (out.model.inputs() > max_channels || out.model.outputs() > max_channels)
+    w.fail(fmt::format("{} x {} channels; at most {} are analysed", out.model.outputs(), out.model.inputs(), max_channels));
   return out;
 }
 

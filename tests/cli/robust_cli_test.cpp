@@ -230,6 +230,42 @@ struct BadRobust {
   const char* message;     // must appear in the one-line error
 };
 
+// A model file is bounded: absurd sizes are refused at once, not analysed for hours.
+TEST(RobustCli, AbsurdModelSizesAreRefusedNamingTheFile) {
+  auto zeros = [](int rows, int cols) {
+    std::string m = "[";
+    for (int r = 0; r < rows; ++r) {
+      m += r ? ",[" : "[";
+      for (int c = 0; c < cols; ++c) m += c ? ",0" : "0";
+      m += "]";
+    }
+    return m + "]";
+  };
+  const std::string k1 = write("K1.json", R"({"pi": [{"kp": 1, "ki": 1}]})");
+  const std::string big = write("P.json", "{\"A\": " + zeros(201, 201) + ", \"B\": " + zeros(201, 1) + ", \"C\": " + zeros(1, 201) +
+                                              ", \"D\": [[0]]}");
+  auto r = run_cli("robust --plant " + big + " --controller " + k1);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("P.json: 201 states; at most 200 are analysed"), std::string::npos) << r.err;
+
+  const std::string wide = write("P.json", R"({"A": [], "B": [], "C": [], "D": )" + zeros(17, 17) + "}");
+  r = run_cli("robust --plant " + wide + " --controller " + k1);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("P.json: 17 x 17 channels; at most 16 are analysed"), std::string::npos) << r.err;
+
+  std::string den = "[1";
+  for (int i = 0; i < 900; ++i) den += ",1";
+  const std::string high = write("P.json", R"({"tf": [[{"num": [1], "den": )" + den + "]}]]}");
+  r = run_cli("robust --plant " + high + " --controller " + k1);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("P.json: tf[0][0]: the entries so far have 900 states; at most 800"), std::string::npos) << r.err;
+
+  const std::string huge = write("P.json", std::string(17u << 20, ' ') + "{}");
+  r = run_cli("robust --plant " + huge + " --controller " + k1);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bytes; a model file is at most 16777216 bytes"), std::string::npos) << r.err;
+}
+
 // gtest prints a parameter in test listings: by its name, not as raw bytes.
 void PrintTo(const BadRobust& b, std::ostream* os) { *os << b.name; }
 
