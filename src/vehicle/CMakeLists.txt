@@ -17,7 +17,8 @@ add_library(microrov_vehicle
   scenario_metrics.cpp
   sensors.cpp
   simulator.cpp
-  turbidity.cpp)
+  turbidity.cpp
+  uncertainty.cpp)
 add_library(microrov::vehicle ALIAS microrov_vehicle)
 target_include_directories(microrov_vehicle PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(microrov_vehicle PUBLIC microrov::lti microrov::excitation microrov::control nlohmann_json::nlohmann_json

@@ -6,7 +6,8 @@ add_executable(vehicle_tests
   scenario_metrics_test.cpp
   scenario_test.cpp
   simulator_test.cpp
-  turbidity_test.cpp)
+  turbidity_test.cpp
+  uncertainty_test.cpp)
 target_link_libraries(vehicle_tests PRIVATE microrov::vehicle GTest::gtest_main)
 microrov_warnings(vehicle_tests)
 microrov_test_headers(vehicle_tests <Eigen/Dense> <nlohmann/json.hpp>)

@@ -24,6 +24,10 @@ const std::string& default_config_text();
 VehicleParams parse_config(const std::string& text, const std::string& source_name);
 VehicleParams load_config(const std::string& path);
 
+// A complete vehicle TOML of p: every key, each number to 17 significant digits, so that
+// parse_config gives p back bit for bit. Each line of `comment` becomes a leading # line.
+std::string format_config(const VehicleParams& p, const std::string& comment = "");
+
 // Every field by its key ("rigid_body.mass_kg" -> 1.68); booleans as 0/1. For records' metadata.
 std::map<std::string, double> flatten(const VehicleParams& p);
 
