@@ -3,7 +3,7 @@
 set(MICROROV_LAYERS
   "io excitation lti control link"
   "sysid vehicle report"
-  "tune fil"
+  "tune fil ensemble"
   "station")
 
 # microrov_write_links(file): each library's direct links to the others, as CMake set() lines

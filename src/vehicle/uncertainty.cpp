@@ -116,25 +116,25 @@ struct Reader {
     if (t.contains("truncate_sigma") && !t.contains("normal") && !t.contains("normal_pct"))
       fail(*t.get("truncate_sigma"), key, "truncate_sigma applies to normal and normal_pct only");
     double lo = 0.0, hi = 0.0;
-    if (const toml::node* n = t.get("uniform_pct")) {
-      if (!read_pair(*n, lo, hi)) fail(*n, key, "uniform_pct must be a number P (+-P %) or [LO, HI] in %");
-      finite(*n, lo, "uniform_pct");
-      finite(*n, hi, "uniform_pct");
-      if (n->is_number() && hi < 0.0) fail(*n, key, "uniform_pct must not be negative (got " + num(hi) + ")");
-      if (scale == 0.0) fail(*n, key, "is 0 in the vehicle: a percentage of it is no range; give uniform or range in its units");
+    if (const toml::node* pct = t.get("uniform_pct")) {
+      if (!read_pair(*pct, lo, hi)) fail(*pct, key, "uniform_pct must be a number P (+-P %) or [LO, HI] in %");
+      finite(*pct, lo, "uniform_pct");
+      finite(*pct, hi, "uniform_pct");
+      if (pct->is_number() && hi < 0.0) fail(*pct, key, "uniform_pct must not be negative (got " + num(hi) + ")");
+      if (scale == 0.0) fail(*pct, key, "is 0 in the vehicle: a percentage of it is no range; give uniform or range in its units");
       d.lo = d.nominal + lo * scale;
       d.hi = d.nominal + hi * scale;
-    } else if (const toml::node* n = t.get("uniform")) {
-      if (!n->is_number()) fail(*n, key, "uniform must be a number A (+-A in the key's units)");
-      const double a = *n->value<double>();
-      finite(*n, a, "uniform");
-      if (a < 0.0) fail(*n, key, "uniform must not be negative (got " + num(a) + ")");
+    } else if (const toml::node* half = t.get("uniform")) {
+      if (!half->is_number()) fail(*half, key, "uniform must be a number A (+-A in the key's units)");
+      const double a = *half->value<double>();
+      finite(*half, a, "uniform");
+      if (a < 0.0) fail(*half, key, "uniform must not be negative (got " + num(a) + ")");
       d.lo = d.nominal - a;
       d.hi = d.nominal + a;
-    } else if (const toml::node* n = t.get("range")) {
-      if (!read_pair(*n, lo, hi) || n->is_number()) fail(*n, key, "range must be [LO, HI] in the key's units");
-      finite(*n, lo, "range");
-      finite(*n, hi, "range");
+    } else if (const toml::node* bounds = t.get("range")) {
+      if (!read_pair(*bounds, lo, hi) || bounds->is_number()) fail(*bounds, key, "range must be [LO, HI] in the key's units");
+      finite(*bounds, lo, "range");
+      finite(*bounds, hi, "range");
       d.lo = lo;
       d.hi = hi;
     } else {
@@ -219,6 +219,7 @@ Uncertainty parse_uncertainty(const std::string& text, const std::string& source
   if (const toml::node* n = t.get("uncertainty")) {
     const toml::table* table = n->as_table();
     if (!table) throw ConfigError(where(source_name, *n) + ": key 'uncertainty' must be a table");
+    u.declared = true;
     Reader{source_name, nominal, u}.walk(*table, "");
   }
   std::sort(u.parameters.begin(), u.parameters.end(),

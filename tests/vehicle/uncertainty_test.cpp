@@ -40,7 +40,7 @@ TEST(Uncertainty, BuiltInTableIsPhysicalAndComplete) {
   for (const ParameterDistribution& d : u.parameters) {
     EXPECT_LE(d.lo, d.nominal) << d.key;
     EXPECT_GE(d.hi, d.nominal) << d.key;
-    if (d.nominal > 0.0) {
+    if (d.nominal > 0.0 && d.key != "heave.net_buoyancy_n") {  // the trim may cross neutral
       EXPECT_GT(d.lo, 0.0) << d.key;
     }
   }
@@ -58,8 +58,7 @@ TEST(Uncertainty, DistributionsResolveAgainstTheNominal) {
       "[uncertainty.rigid_body]\nmass_kg = { uniform_pct = [-10, 20] }\n"
       "[uncertainty.heave]\nnet_buoyancy_n = { normal = 0.1, truncate_sigma = 2 }\n"
       "linear_drag_n_s_per_m = { range = [4, 6] }\n"
-      "[uncertainty.yaw]\nthruster_reaction_m = { fixed = true }\n"
-      "[uncertainty]\n", "my.toml", default_params());
+      "[uncertainty.yaw]\nthruster_reaction_m = { fixed = true }\n", "my.toml", default_params());
   ASSERT_EQ(u.parameters.size(), 3u);
   EXPECT_EQ(u.sampling, Sampling::monte_carlo);
   const ParameterDistribution& b = u.parameters[0];  // sorted: heave.linear..., heave.net..., rigid_body...

@@ -35,6 +35,7 @@ struct Uncertainty {
   std::vector<ParameterDistribution> parameters;  // sorted by key
   Sampling sampling = Sampling::latin_hypercube;
   std::string source;  // a path or "<built-in microrov.toml>"
+  bool declared = false;  // the source has an [uncertainty] table
 };
 
 // The [uncertainty] table of a vehicle TOML (docs/uncertainty.md gives the grammar); no table

@@ -1,0 +1,5 @@
+add_executable(ensemble_tests ensemble_test.cpp statistics_test.cpp)
+target_link_libraries(ensemble_tests PRIVATE microrov::ensemble microrov::vehicle GTest::gtest_main)
+microrov_warnings(ensemble_tests)
+microrov_test_headers(ensemble_tests <nlohmann/json.hpp>)
+gtest_discover_tests(ensemble_tests DISCOVERY_TIMEOUT 60)

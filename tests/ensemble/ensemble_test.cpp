@@ -1,0 +1,105 @@
+#include "microrov/ensemble/ensemble.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "microrov/vehicle/config.hpp"
+#include "microrov/vehicle/scenario.hpp"
+#include "microrov/vehicle/scenario_metrics.hpp"
+#include "microrov/vehicle/simulator.hpp"
+
+namespace microrov::ensemble {
+namespace {
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// The built-in distributions narrowed to a few parameters, so that an ensemble stays small.
+vehicle::Uncertainty narrow(double mass_pct) {
+  return vehicle::parse_uncertainty("[uncertainty.rigid_body]\nmass_kg = { uniform_pct = " + std::to_string(mass_pct) +
+                                        " }\n[uncertainty.thrusters.vertical]\ngain_forward_n_per_unit = { uniform_pct = 20 }\n"
+                                        "[uncertainty.tether]\ntwist_stiffness_n_m_per_rad = { uniform_pct = 40 }\n",
+                                    "narrow.toml", vehicle::default_params());
+}
+
+TEST(Ensemble, SampleRunsArePlainSimulatorRuns) {
+  const vehicle::VehicleParams& p = vehicle::default_params();
+  const Gains g{{300.0, 60.0}, {200.0, 40.0}, 0.1};
+  const SampleOutcome o = run_sample(p, 5, g);
+  ASSERT_TRUE(o.completed());
+  for (int scenario : {1, 2}) {
+    vehicle::ClosedLoopOptions opt = vehicle::default_scenario(scenario);
+    opt.heave = g.heave;
+    opt.yaw = g.yaw;
+    opt.heave_to_yaw_ff = g.heave_to_yaw_ff;
+    vehicle::Simulator sim(p, 5);
+    const vehicle::ScenarioMetrics m = vehicle::scenario_metrics(vehicle::run_closed_loop(sim, p, opt), p);
+    if (scenario == 1) {
+      EXPECT_TRUE(same_bits(o.scenario1_yaw_peak_rad, m.yaw_rad.peak));
+      EXPECT_TRUE(same_bits(o.scenario1_yaw_rms_rad, m.yaw_rad.rms));
+      EXPECT_TRUE(same_bits(o.scenario1_saturated_s, m.saturated_s));
+    } else {
+      EXPECT_TRUE(same_bits(o.scenario2_depth_peak_m, m.depth_m.peak));
+      EXPECT_TRUE(same_bits(o.scenario2_depth_rms_m, m.depth_m.rms));
+    }
+  }
+  // An ensemble without uncertain parameters is the nominal vehicle, sample after sample.
+  const vehicle::Uncertainty none = vehicle::parse_uncertainty("", "none.toml", p);
+  const vehicle::EnsembleDesign d = vehicle::design(none, 2, 9);
+  const std::vector<SampleOutcome> runs = run_samples(p, none, d, 0, 2, g);
+  const SampleOutcome direct = run_sample(p, vehicle::sample(p, none, d, 1).sensor_seed, g);
+  EXPECT_EQ(runs[1].to_numbers().size(), SampleOutcome::numbers);
+  for (std::size_t k = 1; k < SampleOutcome::numbers; ++k) EXPECT_TRUE(same_bits(runs[1].to_numbers()[k], direct.to_numbers()[k])) << k;
+}
+
+TEST(Ensemble, OutcomesTravelAsNumbers) {
+  SampleOutcome o = run_sample(vehicle::default_params(), 3, Gains{});
+  o.index = 41;
+  o.sensor_seed = 0xfedcba9876543210ull;
+  const std::vector<double> v = o.to_numbers();
+  const SampleOutcome back = SampleOutcome::from_numbers(v.data());
+  EXPECT_EQ(back.index, 41u);
+  EXPECT_EQ(back.sensor_seed, o.sensor_seed);
+  EXPECT_EQ(back.to_numbers(), v);
+  EXPECT_EQ(back.all(), o.all());
+}
+
+TEST(Ensemble, SplitRangesAndThreadsGiveTheSameOutcomes) {
+  const vehicle::VehicleParams& p = vehicle::default_params();
+  const vehicle::Uncertainty u = narrow(10);
+  const vehicle::EnsembleDesign d = vehicle::design(u, 6, 11);
+  const std::vector<SampleOutcome> whole = run_samples(p, u, d, 0, 6, Gains{}, {}, 1);
+  std::vector<SampleOutcome> parts = run_samples(p, u, d, 0, 2, Gains{}, {}, 2);
+  const std::vector<SampleOutcome> rest = run_samples(p, u, d, 2, 6, Gains{}, {}, 2);
+  parts.insert(parts.end(), rest.begin(), rest.end());
+  ASSERT_EQ(parts.size(), whole.size());
+  for (std::size_t i = 0; i < whole.size(); ++i) EXPECT_EQ(parts[i].to_numbers(), whole[i].to_numbers()) << i;
+}
+
+TEST(Ensemble, LaxSpecsPassEverySample) {
+  const vehicle::VehicleParams& p = vehicle::default_params();
+  const vehicle::Uncertainty u = narrow(10);
+  const vehicle::EnsembleDesign d = vehicle::design(u, 8, 2);
+  Experiments e;
+  e.heave = {29.0, 1000.0, 29.0};
+  e.yaw = {29.0, 1000.0, 29.0};
+  const std::vector<SampleOutcome> o = run_samples(p, u, d, 0, 8, Gains{}, e);
+  std::vector<std::vector<double>> values;
+  for (std::size_t i = 0; i < 8; ++i) values.push_back(vehicle::sample(p, u, d, i).values);
+  const Summary s = summarise(o, u, values);
+  ASSERT_EQ(s.pass.back().spec, "all");
+  EXPECT_EQ(s.pass.back().passed, 8u);
+  EXPECT_DOUBLE_EQ(s.pass.back().rate, 1.0);
+  EXPECT_NEAR(s.pass.back().interval.lo, 8.0 / (8.0 + 1.959963984540054 * 1.959963984540054), 1e-12);
+  EXPECT_EQ(s.failed, 0u);
+  EXPECT_EQ(s.worst.size(), 3u);
+  EXPECT_EQ(s.drivers.size(), u.parameters.size());
+  for (const MetricSummary& m : s.metrics) {
+    EXPECT_LE(m.p5, m.p50) << m.metric;
+    EXPECT_LE(m.p50, m.p95) << m.metric;
+    EXPECT_LE(m.p95, m.worst) << m.metric;
+  }
+}
+
+}  // namespace
+}  // namespace microrov::ensemble
