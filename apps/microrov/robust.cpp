@@ -20,6 +20,7 @@
 #include "microrov/lti/robustness.hpp"
 #include "microrov/vehicle/coupled_loop.hpp"
 #include "reproduce_pipeline.hpp"
+#include "robust_ensemble.hpp"
 
 namespace microrov::cli {
 
@@ -34,6 +35,8 @@ struct RobustArgs {
   std::uint64_t seed = 1;
   bool json = false;
   std::vector<std::string> vehicle_options_given;  // names of the built-in vehicle's options on the command line
+  EnsembleArgs ensemble;
+  std::vector<std::string> ensemble_options_given;
 };
 
 // The loop to analyse and what it was made of.
@@ -92,23 +95,31 @@ Loop from_files(const RobustArgs& a) {
 
 json gains_json(vehicle::PiGains g, const std::string& source) { return {{"kp", g.kp}, {"ki", g.ki}, {"source", source}}; }
 
-Loop from_vehicle(const RobustArgs& a) {
+// The built-in vehicle's models and gains: given, or designed by the pipeline.
+struct VehicleGains {
+  vehicle::CoupledModels models = vehicle::paper_coupled_models();
+  vehicle::PiGains heave, yaw;
+  double ff = 0.0;
+  bool ff_auto = false, pipeline = false;
+  std::string heave_source = "given", yaw_source = "given";
+};
+
+VehicleGains resolve_gains(const RobustArgs& a) {
   if (a.models != "paper" && a.models != "identified") throw InputError("--models: '" + a.models + "' is not paper or identified");
   if (a.controller_set != "mprl" && a.controller_set != "mpa")
     throw InputError("--controller-set: '" + a.controller_set + "' is not mprl or mpa");
   std::optional<vehicle::PiGains> heave, yaw;
   if (!a.heave_pi.empty()) heave = parse_gains(a.heave_pi, "--heave-pi", {});
   if (!a.yaw_pi.empty()) yaw = parse_gains(a.yaw_pi, "--yaw-pi", {});
-  const bool ff_auto = a.ff == "auto";
-  const double ff_given = ff_auto ? 0.0 : parse_number(a.ff, "--ff");
+  VehicleGains g;
+  g.ff_auto = a.ff == "auto";
+  const double ff_given = g.ff_auto ? 0.0 : parse_number(a.ff, "--ff");
   const std::string set_label = a.controller_set == "mprl" ? "MPRL" : "MPA";
   const std::string designed = fmt::format("{} design on the {} models, seed {}", set_label, a.models, a.seed);
 
-  vehicle::CoupledModels models = vehicle::paper_coupled_models();
   double ff_designed = 0.0;
-  std::string heave_source = "given", yaw_source = "given";
-  const bool pipeline = a.models == "identified" || !heave || !yaw;
-  if (pipeline) {
+  g.pipeline = a.models == "identified" || !heave || !yaw;
+  if (g.pipeline) {
     ReproduceSettings s;
     s.models = a.models;
     s.peers = false;
@@ -121,19 +132,42 @@ Loop from_vehicle(const RobustArgs& a) {
         const IdentifiedModel* m = find_identified(r, key);
         if (!m || !m->has_continuous) throw std::runtime_error(std::string("identification: no continuous ") + key + " model");
       }
-      models = {find_identified(r, "heave")->continuous, find_identified(r, "yaw")->continuous, find_identified(r, "coupling_tf")->continuous};
+      g.models = {find_identified(r, "heave")->continuous, find_identified(r, "yaw")->continuous,
+                  find_identified(r, "coupling_tf")->continuous};
     }
     const std::size_t row = a.controller_set == "mprl" ? 0 : 1;
     const ModeResults& mode = r.modes.front();
-    if (!heave) heave = vehicle::PiGains{mode.heave.loops[row].kp, mode.heave.loops[row].ki}, heave_source = designed;
-    if (!yaw) yaw = vehicle::PiGains{mode.yaw.loops[row].kp, mode.yaw.loops[row].ki}, yaw_source = designed;
+    if (!heave) heave = vehicle::PiGains{mode.heave.loops[row].kp, mode.heave.loops[row].ki}, g.heave_source = designed;
+    if (!yaw) yaw = vehicle::PiGains{mode.yaw.loops[row].kp, mode.yaw.loops[row].ki}, g.yaw_source = designed;
     ff_designed = r.feed_forward;
   } else {
     // As the pipeline's feed-forward on the paper's models: eq 17 over eq 29 at s = 0.
     ff_designed = -lti::dcgain(vehicle::paper_coupled_tf()) / lti::dcgain(vehicle::paper_yaw());
   }
-  const double ff = ff_auto ? ff_designed : ff_given;
+  g.heave = *heave;
+  g.yaw = *yaw;
+  g.ff = g.ff_auto ? ff_designed : ff_given;
+  return g;
+}
 
+json gains_json(const VehicleGains& g, const RobustArgs& a) {
+  return {{"heave_pi", gains_json(g.heave, g.heave_source)},
+          {"yaw_pi", gains_json(g.yaw, g.yaw_source)},
+          {"ff", g.ff},
+          {"ff_source", g.ff_auto ? "auto" : "given"},
+          {"controller_set", a.controller_set},
+          {"models", a.models},
+          {"seed", a.seed},
+          {"pipeline_run", g.pipeline}};
+}
+
+Loop from_vehicle(const RobustArgs& a) {
+  const VehicleGains g = resolve_gains(a);
+  const vehicle::CoupledModels& models = g.models;
+  const std::optional<vehicle::PiGains> heave = g.heave, yaw = g.yaw;
+  const double ff = g.ff;
+  const bool ff_auto = g.ff_auto, pipeline = g.pipeline;
+  const std::string &heave_source = g.heave_source, &yaw_source = g.yaw_source;
   Loop l{vehicle::coupled_plant(models), vehicle::decentralised_pi(*heave, *yaw, ff), {"heave", "yaw"}, json::object(), {}};
   const std::string eqs = a.models == "paper" ? "the paper's eqs 30, 29, 17" : "identified from the virtual pool";
   l.inputs["plant"] = model_size(l.plant);
@@ -226,6 +260,20 @@ void print_text(const Loop& l, const lti::LoopRobustness& r, double skew) {
 }
 
 void run(const RobustArgs& a) {
+  const bool ensemble = std::find(a.ensemble_options_given.begin(), a.ensemble_options_given.end(), "--ensemble") !=
+                        a.ensemble_options_given.end();
+  if (!ensemble && !a.ensemble_options_given.empty())
+    throw InputError(a.ensemble_options_given.front() + ": an option of --ensemble N");
+  if (ensemble) {
+    if (!a.plant.empty() || !a.controller.empty())
+      throw InputError("--ensemble: flies the built-in vehicle's loop; not with --plant/--controller");
+    if (a.ensemble.size == 0) throw InputError("--ensemble: at least 1 vehicle");
+    const VehicleGains g = resolve_gains(a);
+    EnsembleArgs e = a.ensemble;
+    e.json = a.json;
+    run_ensemble(e, {g.heave, g.yaw, g.ff}, gains_json(g, a));
+    return;
+  }
   const double skew = parse_number(a.skew, "--skew");
   if (a.plant.empty() != a.controller.empty())
     throw InputError(std::string(a.plant.empty() ? "--plant" : "--controller") +
@@ -274,10 +322,25 @@ void add_robust(CLI::App& app) {
   vehicle.push_back(sub->add_option("--seed", args->seed, "Built-in vehicle: seed of the designs and of the virtual pool")->default_val(1));
   sub->add_option("--skew", args->skew, "Disk skew sigma (0: balanced; > 0 favours gain increase)")->default_val("0");
   sub->add_flag("--json", args->json, "Print one JSON object");
-  sub->callback([args, vehicle] {
+  EnsembleArgs& e = args->ensemble;
+  const std::vector<CLI::Option*> ensemble{
+      sub->add_option("--ensemble", e.size, "Fly the gains on N uncertain vehicles (nonlinear, Scenarios I and II, steps)"),
+      sub->add_option("--config", e.config, "Ensemble: the nominal vehicle TOML (default: the built-in MicroROV)"),
+      sub->add_option("--uncertainty", e.uncertainty,
+                      "Ensemble: a TOML with an [uncertainty] table (default: --config's own, else the built-in)"),
+      sub->add_option("--sampling", e.sampling, "Ensemble: latin_hypercube or monte_carlo (default: the table's)"),
+      sub->add_option("--ensemble-seed", e.seed, "Ensemble: seed of the samples and their sensors")->default_val(1),
+      sub->add_option("--csv", e.csv, "Ensemble: write every sample (parameters, metrics, verdicts) to this CSV"),
+      sub->add_option("--worst-dir", e.worst_dir, "Ensemble: write the worst samples here as vehicle TOMLs that simulate replays"),
+      sub->add_option("--worst", e.worst, "Ensemble: how many worst samples to report")->default_val(3),
+      sub->add_option("--threads", e.threads, "Ensemble: threads (0: one per core)")->default_val(0)};
+  sub->callback([args, vehicle, ensemble] {
     args->vehicle_options_given.clear();
+    args->ensemble_options_given.clear();
     for (const CLI::Option* o : vehicle)
       if (o->count() > 0) args->vehicle_options_given.push_back(o->get_name());
+    for (const CLI::Option* o : ensemble)
+      if (o->count() > 0) args->ensemble_options_given.push_back(o->get_name());
     run(*args);
   });
 }

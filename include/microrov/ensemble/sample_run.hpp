@@ -1,7 +1,8 @@
 // What one vehicle of an ensemble is put through, with the gains under test: a heave step and a
 // yaw step (for Tp, Ts and %OS against Section 5's specs), then Scenarios I and II (Figs 20-21),
 // all nonlinear and closed loop at the vehicle's control rate with its sensors on. Metrics use the
-// true state. A vehicle that cannot be trimmed, diverges or throws is a failed sample with the
+// true state, except the yaw step's and Scenario I's heading error: on the heading the loop
+// regulates (sample_run.cpp says why). A vehicle that cannot be trimmed, diverges or throws is a failed sample with the
 // reason, never an error of the ensemble.
 #pragma once
 
@@ -46,7 +47,7 @@ struct SampleOutcome {
   std::uint64_t sensor_seed = 0;
   Failure failure = Failure::none;
   StepMetrics heave, yaw;
-  double scenario1_yaw_peak_rad = 0.0, scenario1_yaw_rms_rad = 0.0;      // yaw pushed off by the dives
+  double scenario1_yaw_peak_rad = 0.0, scenario1_yaw_rms_rad = 0.0;      // heading pushed off by the dives
   double scenario2_depth_peak_m = 0.0, scenario2_depth_rms_m = 0.0;      // depth pushed off by the turns
   double scenario1_saturated_s = 0.0, scenario2_saturated_s = 0.0;      // any thruster at its limit
   AxisPass heave_pass, yaw_pass;
