@@ -1,7 +1,7 @@
 # The libraries in layers, bottom up (docs/architecture.md): a library links only libraries of
 # lower layers, and includes only the headers of what it links. tests/architecture checks both.
 set(MICROROV_LAYERS
-  "io excitation lti control link"
+  "io excitation lti control link scaleout"
   "sysid vehicle report"
   "tune fil"
   "station")
