@@ -13,6 +13,7 @@ packages=(
   chromium      # the end-to-end test renders the HTML report headless
   clang libclang-rt-14-dev   # libFuzzer for the MAVLink decoder's fuzz test
   libcpp-httplib-dev   # the station's dashboard
+  libopenmpi-dev openmpi-bin   # campaigns under mpirun: scaleout's MPI module and its two-rank tests
 )
 # Node.js and npm (uPlot for the dashboard, node-mavlink for the interop test): a machine that
 # has them from elsewhere (e.g. NodeSource) keeps them; Debian's would conflict.
