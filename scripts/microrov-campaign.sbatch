@@ -4,15 +4,20 @@
 #
 #   sbatch scripts/microrov-campaign.sbatch [robust|tune]
 #   LAUNCHER=mpirun sbatch scripts/microrov-campaign.sbatch
-#   sbatch --nodes=4 --ntasks=32 scripts/microrov-campaign.sbatch   (options override these)
+#   sbatch --nodes=8 --ntasks=8 scripts/microrov-campaign.sbatch   (options override these)
+#
+# One rank a node, with the whole node for its worker threads: the campaigns start a worker per core
+# of the node (std::thread::hardware_concurrency), not per core the rank is bound to, so several
+# ranks a node would oversubscribe it.
 #
 # Rank 0's stdout, the result, goes to microrov-campaign-JOBID/result.json; the ranks' stderr and
 # Slurm's messages to microrov-campaign-JOBID.log. The job's exit code is the command's: 0, 2 for
 # bad input, 1 for a failure.
 #SBATCH --job-name=microrov-campaign
 #SBATCH --nodes=2
-#SBATCH --ntasks=8
-#SBATCH --cpus-per-task=4
+#SBATCH --ntasks=2
+#SBATCH --ntasks-per-node=1
+#SBATCH --exclusive
 #SBATCH --time=01:00:00
 #SBATCH --output=microrov-campaign-%j.log
 set -euo pipefail
@@ -31,12 +36,12 @@ command -v "$microrov" >/dev/null 2>&1 || { echo "microrov-campaign: $microrov n
 mkdir -p "$out"
 echo "microrov-campaign: ${SLURM_NTASKS:-?} ranks on ${SLURM_JOB_NUM_NODES:-?} nodes: ${command[*]}" >&2
 
-cpus=${SLURM_CPUS_PER_TASK:-1}
+cpus=${SLURM_CPUS_PER_TASK:-${SLURM_CPUS_ON_NODE:-1}}   # a rank's cores: the node's, unless --cpus-per-task
 case "$launcher" in
   # --mpi: the PMI plugin the ranks find each other through (srun --mpi=list shows the site's; pmi2
   # where there is no PMIx). --cpus-per-task again: srun no longer takes it from sbatch (Slurm 22.05).
   srun) srun --mpi="${SRUN_MPI:-pmix}" --cpus-per-task="$cpus" "${command[@]}" >"$out/result.json" ;;
-  # Open MPI's mpirun: each rank bound to its own cpus-per-task cores, for its worker threads.
+  # Open MPI's mpirun: each rank bound to its own $cpus cores, for its worker threads.
   mpirun) mpirun -n "${SLURM_NTASKS:?not in a Slurm allocation}" --map-by "slot:PE=$cpus" "${command[@]}" \
             >"$out/result.json" ;;
   *) echo "microrov-campaign: LAUNCHER is '$launcher' (srun or mpirun)" >&2; exit 2 ;;
