@@ -18,7 +18,7 @@ add_executable(microrov
   robust.cpp
   robust_ensemble.cpp
   lti_json.cpp)
-target_link_libraries(microrov PRIVATE microrov::lti microrov::sysid microrov::vehicle microrov::tune microrov::ensemble microrov::report microrov::io microrov::fil microrov::station CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt tomlplusplus::tomlplusplus)
+target_link_libraries(microrov PRIVATE microrov::lti microrov::sysid microrov::vehicle microrov::tune microrov::ensemble microrov::scaleout microrov::report microrov::io microrov::fil microrov::station CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt tomlplusplus::tomlplusplus)
 microrov_warnings(microrov)
 # CLI11, nlohmann-json and Eigen (through lti) are header-heavy: parse them once for all the
 # subcommands instead of once per file (about a third of the CLI's build time).

@@ -11,6 +11,8 @@
 #include "cli_support.hpp"
 #include "microrov/ensemble/ensemble.hpp"
 #include "microrov/io/atomic_file.hpp"
+#include "microrov/scaleout/cluster.hpp"
+#include "microrov/scaleout/slice.hpp"
 #include "microrov/vehicle/config.hpp"
 
 namespace microrov::cli {
@@ -111,10 +113,22 @@ void run_ensemble(const EnsembleArgs& a, const ensemble::Gains& g, const json& g
   const ensemble::Experiments e;
   const unsigned threads = a.threads ? a.threads : std::max(1u, std::thread::hardware_concurrency());
 
+  // Each rank flies a contiguous block of the samples; rank 0 also the nominal vehicle, gathers
+  // the outcomes in index order and reports. A sample is the same on any rank (seed and index).
+  scaleout::Cluster& cluster = scaleout::cluster();
   const auto start = std::chrono::steady_clock::now();
-  const ensemble::SampleOutcome nominal = ensemble::run_sample(s.nominal, a.seed, g, e);
-  const std::vector<ensemble::SampleOutcome> outcomes = ensemble::run_samples(s.nominal, s.uncertainty, d, 0, a.size, g, e, threads);
+  const scaleout::Slice mine = scaleout::block(a.size, cluster.rank(), cluster.size());
+  std::vector<double> local;
+  for (const ensemble::SampleOutcome& o : ensemble::run_samples(s.nominal, s.uncertainty, d, mine.begin, mine.end, g, e, threads)) {
+    const std::vector<double> v = o.to_numbers();
+    local.insert(local.end(), v.begin(), v.end());
+  }
+  const ensemble::SampleOutcome nominal = cluster.is_root() ? ensemble::run_sample(s.nominal, a.seed, g, e) : ensemble::SampleOutcome{};
+  const std::vector<double> all = cluster.gather(local, 0);
+  if (!cluster.is_root()) return;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::vector<ensemble::SampleOutcome> outcomes;
+  for (std::size_t i = 0; i < a.size; ++i) outcomes.push_back(ensemble::SampleOutcome::from_numbers(all.data() + i * ensemble::SampleOutcome::numbers));
 
   std::vector<std::vector<double>> values;
   values.reserve(a.size);
@@ -184,7 +198,7 @@ void run_ensemble(const EnsembleArgs& a, const ensemble::Gains& g, const json& g
                  {"worst", worst},
                  {"csv", a.csv.empty() ? json(nullptr) : json(a.csv)},
                  {"timing", {{"seconds", seconds}, {"vehicles_per_second", static_cast<double>(a.size + 1) / seconds},
-                             {"processes", 1}, {"threads", threads}}}};
+                             {"processes", cluster.size()}, {"threads", threads}}}};
     std::cout << j.dump(2) << "\n";
     return;
   }
@@ -214,8 +228,8 @@ void run_ensemble(const EnsembleArgs& a, const ensemble::Gains& g, const json& g
     fmt::print("  #{:<6} score {}{}{}\n", o.index, text(o.score), o.completed() ? "" : std::string(" (") + ensemble::to_string(o.failure) + ")",
                k < worst_files.size() ? " -> " + worst_files[k] : std::string());
   }
-  fmt::print("\ntime        {:.2f} s, {:.1f} vehicles/s on {} thread{}\n", seconds, static_cast<double>(a.size + 1) / seconds, threads,
-             threads == 1 ? "" : "s");
+  fmt::print("\ntime        {:.2f} s, {:.1f} vehicles/s on {} process{} x {} thread{}\n", seconds, static_cast<double>(a.size + 1) / seconds,
+             cluster.size(), cluster.size() == 1 ? "" : "es", threads, threads == 1 ? "" : "s");
 }
 
 }  // namespace microrov::cli

@@ -9,3 +9,11 @@ target_precompile_headers(cli_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
 # The CLI tests time real processes (a killed station, headless Chromium against a live one): they
 # run alone, not beside the other suites (the test presets run two tests at a time).
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
+
+# The scale-out: an ensemble on two ranks under mpirun gives the one-process JSON.
+set(run_mpi_equal ${CMAKE_COMMAND} -DMPIEXEC=${mpiexec} -DNP_FLAG=${MPIEXEC_NUMPROC_FLAG} -DNP=2 -DPROGRAM=$<TARGET_FILE:microrov>)
+add_test(NAME cli.RobustEnsembleOnTwoRanksEqualsOneProcess
+         COMMAND ${run_mpi_equal} "-DARGS=robust;--ensemble;6;--heave-pi;400,104;--yaw-pi;270,68;--threads;1;--json"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_mpi_equal.cmake)
+set_tests_properties(cli.RobustEnsembleOnTwoRanksEqualsOneProcess PROPERTIES ENVIRONMENT "${mpi_env}" TIMEOUT 120
+                     SKIP_REGULAR_EXPRESSION "SKIPPED: " RUN_SERIAL TRUE)

@@ -1,0 +1,27 @@
+# A command's JSON on one process and on ranks under mpirun must be equal but for "timing":
+# the scale-out gives the single-process answer. Skipped (a message CTest's
+# SKIP_REGULAR_EXPRESSION matches) when mpirun is missing.
+# cmake -DMPIEXEC=.. -DNP_FLAG=-n -DNP=2 -DPROGRAM=.. -DARGS=a;b -P run_mpi_equal.cmake
+cmake_minimum_required(VERSION 3.25)
+if(NOT MPIEXEC OR NOT EXISTS "${MPIEXEC}")
+  message("SKIPPED: no mpirun (install openmpi-bin); the scale-out is not tested")
+  return()
+endif()
+execute_process(COMMAND ${PROGRAM} ${ARGS} RESULT_VARIABLE rc1 OUTPUT_VARIABLE one ERROR_VARIABLE err1)
+if(NOT rc1 EQUAL 0)
+  message(FATAL_ERROR "${PROGRAM} ${ARGS} exited with ${rc1}: ${err1}")
+endif()
+execute_process(COMMAND ${MPIEXEC} ${NP_FLAG} ${NP} ${PROGRAM} ${ARGS} RESULT_VARIABLE rc2 OUTPUT_VARIABLE many ERROR_VARIABLE err2)
+if(NOT rc2 EQUAL 0)
+  message(FATAL_ERROR "${MPIEXEC} ${NP_FLAG} ${NP} ${PROGRAM} ${ARGS} exited with ${rc2}: ${err2}")
+endif()
+string(JSON processes GET "${many}" timing processes)
+if(NOT processes EQUAL NP)
+  message(FATAL_ERROR "under ${MPIEXEC} the command reports ${processes} processes, expected ${NP}")
+endif()
+string(JSON one REMOVE "${one}" timing)
+string(JSON many REMOVE "${many}" timing)
+if(NOT one STREQUAL many)
+  message(FATAL_ERROR "${NP} ranks gave another result than one process:\n--- one\n${one}\n--- ${NP} ranks\n${many}")
+endif()
+message(STATUS "${NP} ranks and one process agree")
