@@ -109,3 +109,42 @@ TEST(Ensemble, LaxSpecsPassEverySample) {
 
 }  // namespace
 }  // namespace microrov::ensemble
+
+namespace microrov::ensemble {
+namespace {
+
+// A design that just meets a spec on the nominal vehicle is fragile: the vehicles whose thrusters
+// are weaker (battery sag, wear: -25 % .. +5 %) settle later, and most of them miss it. With the
+// spec twice as loose the same gains pass nearly everywhere.
+TEST(Ensemble, AJustMetSpecIsFragile) {
+  vehicle::VehicleParams p = vehicle::default_params();
+  p.depth_sensor.enabled = false;  // ideal sensors: only the vehicle varies
+  p.gyro.enabled = false;
+  const vehicle::Uncertainty u = vehicle::parse_uncertainty(
+      "[uncertainty.thrusters.vertical]\ngain_forward_n_per_unit = { uniform_pct = [-25, 5] }\n"
+      "gain_reverse_n_per_unit = { uniform_pct = [-25, 5] }\n", "thrust.toml", p);
+  const Gains g{{700.0, 250.0}, {270.0, 40.0}, 0.0};
+  Experiments e;
+  const SampleOutcome nominal = run_sample(p, 1, g, e);
+  ASSERT_TRUE(nominal.completed());
+  e.heave.max_settling_time_s = nominal.heave.settling_time_s * 1.01;
+  e.heave.max_peak_time_s = e.heave.max_overshoot_pct = 1e3;
+  const vehicle::EnsembleDesign d = vehicle::design(u, 12, 4);
+  std::vector<std::vector<double>> values;
+  for (std::size_t i = 0; i < 12; ++i) values.push_back(vehicle::sample(p, u, d, i).values);
+  const std::vector<SampleOutcome> o = run_samples(p, u, d, 0, 12, g, e);
+  const Summary tight = summarise(o, u, values);
+  ASSERT_EQ(tight.pass[2].spec, "heave.settling_time");
+  EXPECT_LT(tight.pass[2].rate, 0.4);
+  // What drives it: the thrust gain (weaker -> slower -> a higher score).
+  EXPECT_LT(tight.drivers.front().rho_score, -0.5);
+  EXPECT_EQ(tight.drivers.front().parameter.rfind("thrusters.vertical.gain_", 0), 0u);
+
+  e.heave.max_settling_time_s = nominal.heave.settling_time_s * 2.0;
+  std::vector<SampleOutcome> loose = o;
+  for (SampleOutcome& s : loose) s.heave_pass.settling_time = s.heave.settling_time_s <= e.heave.max_settling_time_s;
+  EXPECT_GT(summarise(loose, u, values).pass[2].rate, 0.9);
+}
+
+}  // namespace
+}  // namespace microrov::ensemble
