@@ -17,6 +17,7 @@ add_executable(microrov
   survey.cpp
   robust.cpp
   robust_ensemble.cpp
+  ensemble_json.cpp
   lti_json.cpp)
 target_link_libraries(microrov PRIVATE microrov::lti microrov::sysid microrov::vehicle microrov::tune microrov::ensemble microrov::scaleout microrov::report microrov::io microrov::fil microrov::station CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt tomlplusplus::tomlplusplus)
 microrov_warnings(microrov)

@@ -103,6 +103,8 @@ void add_reproduce(CLI::App& app) {
   sub->add_option("--horizon", args->s.horizon_s, "ITAE horizon in seconds")->default_val(30.0);
   sub->add_option("--decimate", args->s.decimate, "Identification rate: keep every N-th 50 Hz sample")->default_val(10);
   sub->add_option("--mprl-steps", args->s.mprl_steps, "MPRL grid points per gain")->default_val(60);
+  sub->add_option("--ensemble", args->s.ensemble, "Uncertain vehicles each controller flies in section 8 (0: no section 8)")
+      ->default_val(60);
   sub->add_flag("--no-peers", args->no_peers, "MPA only: skip the pagmo peers");
   sub->add_flag("--no-figures", args->no_figures, "Skip the gnuplot figures");
   sub->add_flag("--quiet", args->quiet, "No progress on stderr");

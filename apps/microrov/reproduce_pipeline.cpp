@@ -339,6 +339,29 @@ Results run_pipeline(const ReproduceSettings& s, const Progress& progress) {
   }
   r.scenarios.push_back(fly("MPA + feed-forward", 1, h_mpa, y_mpa, r.feed_forward, s));
   r.timings_s["verification"] = seconds_since(t0);
+
+  if (s.ensemble == 0) return r;
+  // Uncertain vehicles: the same gains on an ensemble of the built-in vehicle's uncertainty.
+  t0 = Clock::now();
+  progress("uncertain vehicles: the controllers on an ensemble of vehicles", 0.9);
+  UncertainVehicles u;
+  u.uncertainty = vehicle::default_uncertainty(vehicle::default_params());
+  u.seed = s.seed;
+  const vehicle::EnsembleDesign d = vehicle::design(u.uncertainty, s.ensemble, u.seed);
+  for (std::size_t i = 0; i < s.ensemble; ++i) u.values.push_back(vehicle::sample(vehicle::default_params(), u.uncertainty, d, i).values);
+  const std::vector<std::pair<std::string, ensemble::Gains>> controllers{
+      {"MPRL", {h_mprl, y_mprl, 0.0}}, {"MPA", {h_mpa, y_mpa, 0.0}}, {"MPA + feed-forward", {h_mpa, y_mpa, r.feed_forward}}};
+  for (const auto& [label, g] : controllers) {
+    EnsembleRun run;
+    run.label = label;
+    run.gains = g;
+    run.nominal = ensemble::run_sample(vehicle::default_params(), u.seed, g);
+    run.outcomes = ensemble::run_samples(vehicle::default_params(), u.uncertainty, d, 0, s.ensemble, g);
+    run.summary = ensemble::summarise(run.outcomes, u.uncertainty, u.values);
+    u.runs.push_back(std::move(run));
+  }
+  r.uncertain = std::move(u);
+  r.timings_s["uncertain_vehicles"] = seconds_since(t0);
   return r;
 }
 

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "microrov/ensemble/ensemble.hpp"
 #include "microrov/lti/loop_analysis.hpp"
 #include "microrov/lti/robustness.hpp"
 #include "microrov/sysid/estimate.hpp"
@@ -34,6 +35,7 @@ struct ReproduceSettings {
   unsigned mprl_steps = 60;     // MPRL grid per axis
   bool figures = true;
   bool verify = true;           // fly Scenarios I and II (false: models, gains and feed-forward only)
+  std::size_t ensemble = 60;    // uncertain vehicles per controller (0: no section 8)
 };
 
 // One identified model with its validation.
@@ -97,6 +99,23 @@ struct RobustnessRow {
   std::optional<lti::FeedbackLoop> loop;  // the closed loop, for the report's figures
 };
 
+// One controller flown on the ensemble of uncertain vehicles (section 8).
+struct EnsembleRun {
+  std::string label;  // "MPRL", "MPA", "MPA + feed-forward", "robust MPA"
+  ensemble::Gains gains;
+  ensemble::SampleOutcome nominal;
+  std::vector<ensemble::SampleOutcome> outcomes;
+  ensemble::Summary summary;
+};
+
+struct UncertainVehicles {
+  vehicle::Uncertainty uncertainty;
+  std::uint64_t seed = 1;
+  std::vector<std::vector<double>> values;  // each sample's parameter values
+  std::vector<EnsembleRun> runs;
+  std::string robust_tuning;                // how the robust MPA gains were found
+};
+
 struct Results {
   ReproduceSettings settings;
   std::map<std::string, vehicle::Record> experiments;  // heave_train, heave_valid, yaw_train, yaw_valid
@@ -107,6 +126,7 @@ struct Results {
   double feed_forward = 0.0;
   std::string feed_forward_source;
   std::vector<RobustnessRow> robustness;  // by mode (as modes), then controller
+  std::optional<UncertainVehicles> uncertain;
   std::map<std::string, double> timings_s;
 };
 

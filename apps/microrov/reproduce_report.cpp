@@ -688,6 +688,116 @@ std::string robustness_paragraph(const Results& r) {
 
 }  // namespace
 
+// The empirical CDF of one metric over an ensemble: the finite values sorted, at (i + 1) / N; a
+// curve that stops below 1 says the rest never reached the value (failed or never settled).
+Series cdf_series(const std::string& label, const std::vector<ensemble::SampleOutcome>& outcomes, std::size_t metric) {
+  std::vector<double> x;
+  for (const ensemble::SampleOutcome& o : outcomes)
+    if (const double v = ensemble::metric(o, metric); std::isfinite(v)) x.push_back(v);
+  std::sort(x.begin(), x.end());
+  std::vector<double> y;
+  for (std::size_t i = 0; i < x.size(); ++i) y.push_back(static_cast<double>(i + 1) / static_cast<double>(outcomes.size()));
+  return line(label, x, y, "steps");
+}
+
+std::size_t metric_index(const std::string& name) {
+  const std::vector<std::string>& names = ensemble::metric_names();
+  return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+}
+
+Figure ensemble_figure(const std::string& name, const UncertainVehicles& u, const std::vector<std::pair<std::string, double>>& panels,
+                       const std::string& title, const std::string& caption) {
+  Figure f = start(name, title, caption);
+  for (const auto& [metric, limit] : panels) {
+    Panel p;
+    p.title = metric;
+    p.xlabel = metric;
+    p.ylabel = "fraction of vehicles";
+    p.y_range = std::pair{0.0, 1.0};
+    if (std::isfinite(limit)) p.vlines = {limit};
+    for (const EnsembleRun& run : u.runs) p.series.push_back(cdf_series(run.label, run.outcomes, metric_index(metric)));
+    f.panels.push_back(p);
+  }
+  f.columns = panels.size() > 1 ? 2 : 1;
+  return f;
+}
+
+std::string rate_text(const ensemble::PassRate& p) {
+  return fmt::format("{:.0f} % [{:.0f}, {:.0f}]", 100.0 * p.rate, 100.0 * p.interval.lo, 100.0 * p.interval.hi);
+}
+
+Table pass_rate_table(const UncertainVehicles& u) {
+  Table t;
+  t.caption = "Pass rates on the ensemble (95 % Wilson interval), and whether the nominal vehicle meets all specs";
+  t.header = {"controller"};
+  for (const ensemble::PassRate& p : u.runs.front().summary.pass) t.header.push_back(p.spec);
+  t.header.push_back("nominal");
+  t.align = "l" + std::string(t.header.size() - 1, 'r');
+  for (const EnsembleRun& run : u.runs) {
+    std::vector<std::string> row{run.label};
+    for (const ensemble::PassRate& p : run.summary.pass) row.push_back(rate_text(p));
+    row.push_back(run.nominal.all() ? "met" : "missed");
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+Table percentile_table(const UncertainVehicles& u) {
+  Table t;
+  t.caption = "Percentiles 5 / 50 / 95 and the worst vehicle (inf: failed or never settled)";
+  t.header = {"metric"};
+  for (const EnsembleRun& run : u.runs) t.header.push_back(run.label);
+  t.align = "l" + std::string(u.runs.size(), 'r');
+  auto v = [](double x) { return std::isfinite(x) ? num(x, 3) : std::string("inf"); };
+  for (std::size_t m = 0; m < ensemble::metric_names().size(); ++m) {
+    std::vector<std::string> row{ensemble::metric_names()[m]};
+    for (const EnsembleRun& run : u.runs) {
+      const ensemble::MetricSummary& s = run.summary.metrics[m];
+      row.push_back(fmt::format("{} / {} / {}; {}", v(s.p5), v(s.p50), v(s.p95), v(s.worst)));
+    }
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+Table driver_table(const UncertainVehicles& u, const EnsembleRun& run) {
+  Table t;
+  t.caption = "What drives the " + run.label + " controller's misses: Spearman's rho of each parameter against the worst spec "
+              "ratio, the five largest (|rho| below about " + fmt::format("{:.2f}", 2.0 / std::sqrt(static_cast<double>(run.outcomes.size()))) +
+              " is indistinguishable from no effect)";
+  t.header = {"parameter", "rho (score)", "rho (failing)", "range"};
+  t.align = "lrrl";
+  for (std::size_t k = 0; k < std::min<std::size_t>(5, run.summary.drivers.size()); ++k) {
+    const ensemble::Driver& d = run.summary.drivers[k];
+    std::string range;
+    for (const vehicle::ParameterDistribution& p : u.uncertainty.parameters)
+      if (p.key == d.parameter) range = fmt::format("{} .. {} (nominal {})", num(p.lo, 4), num(p.hi, 4), num(p.nominal, 4));
+    t.rows.push_back({d.parameter, fixed(d.rho_score, 2), fixed(d.rho_failure, 2), range});
+  }
+  return t;
+}
+
+std::string uncertain_paragraph(const UncertainVehicles& u) {
+  const EnsembleRun* best = &u.runs.front();
+  for (const EnsembleRun& run : u.runs)
+    if (run.summary.pass.back().rate > best->summary.pass.back().rate) best = &run;
+  std::string text;
+  for (const EnsembleRun& run : u.runs) {
+    const ensemble::PassRate& all = run.summary.pass.back();
+    text += fmt::format("{}{}: all specs on {} of {} vehicles ({}), nominal {}", text.empty() ? "" : "; ", run.label, all.passed, all.total,
+                        rate_text(all), run.nominal.all() ? "met" : "missed");
+  }
+  const EnsembleRun& paper_mpa = u.runs.size() > 1 ? u.runs[1] : u.runs.front();
+  const ensemble::PassRate* weakest = &paper_mpa.summary.pass.front();
+  for (const ensemble::PassRate& p : paper_mpa.summary.pass)
+    if (p.spec != "all" && p.rate < weakest->rate) weakest = &p;
+  return fmt::format(
+      "{}. The paper tuned each loop on one linear model; on the vehicles a builder really has the MPA gains most often miss "
+      "{} ({}), and what moves the misses most is {} (rho {:.2f}). The best pass rate here is {}'s.",
+      text, weakest->spec, rate_text(*weakest), paper_mpa.summary.drivers.front().parameter, paper_mpa.summary.drivers.front().rho_score,
+      best->label);
+}
+
 void write_report(const Results& r, const nlohmann::json& j) {
   namespace fs = std::filesystem;
   const std::string out = r.settings.out, figdir = (fs::path(out) / "figures").string();
@@ -747,6 +857,23 @@ void write_report(const Results& r, const nlohmann::json& j) {
                                "Every simultaneous gain and phase variation inside a curve leaves the loop stable: the disk "
                                "D(alpha, 0) of each loop alone and the multiloop disk (each channel varied independently "
                                "within it), with the classical phase margins at 0 dB for comparison."));
+
+  if (r.uncertain) {
+    figs.push_back(ensemble_figure("fig_uncertain_steps", *r.uncertain,
+                                   {{"heave.settling_time_s", control::heave_specs.max_settling_time_s},
+                                    {"heave.overshoot_pct", control::heave_specs.max_overshoot_pct},
+                                    {"yaw.settling_time_s", control::yaw_specs.max_settling_time_s},
+                                    {"yaw.overshoot_pct", control::yaw_specs.max_overshoot_pct}},
+                                   "Step characteristics over the uncertain vehicles",
+                                   "Cumulative distributions over the ensemble of the 2 % settling time and the overshoot of "
+                                   "each axis's step, one curve per controller; dashed verticals at the Section 5 limits. A "
+                                   "curve that stops below 1 has vehicles that never settled."));
+    figs.push_back(ensemble_figure("fig_uncertain_yaw", *r.uncertain,
+                                   {{"scenario1.yaw_peak_rad", std::nan("")}, {"scenario1.yaw_rms_rad", std::nan("")}},
+                                   "Heading pushed off by the dives (Scenario I) over the uncertain vehicles",
+                                   "Cumulative distributions of the peak and RMS heading error in Scenario I: the coupling "
+                                   "on every vehicle of the ensemble, one curve per controller."));
+  }
 
   std::map<std::string, report::FigureFiles> files;
   std::vector<report::FigureFiles> list;
@@ -809,6 +936,10 @@ void write_report(const Results& r, const nlohmann::json& j) {
                                                                      row->heave_loop.disk.alpha, row->yaw_loop.disk.alpha,
                                                                      row->coupled.sensitivity_peak.value,
                                                                      row->coupled.complementary_peak.value)});
+    if (r.uncertain)
+      for (const EnsembleRun& run : r.uncertain->runs)
+        t.rows.push_back({"uncertain vehicles, " + run.label,
+                          fmt::format("all specs on {} ({} vehicles)", rate_text(run.summary.pass.back()), run.outcomes.size())});
     doc.table(t);
   }
 
@@ -953,9 +1084,28 @@ void write_report(const Results& r, const nlohmann::json& j) {
     doc.paragraph(robustness_paragraph(r));
   }
 
+  if (r.uncertain) {
+    const UncertainVehicles& u = *r.uncertain;
+    doc.heading(2, "8. Uncertain vehicles");
+    doc.paragraph(fmt::format(
+        "Each controller flown on {} vehicles drawn from the built-in MicroROV's uncertainty ({} parameters: mass, added mass "
+        "and inertia, drags, buoyancy, the coupling torques, the tether, thruster gains, dead bands and lags, sensor noise and "
+        "bias; {} sampling, seed {}; docs/uncertainty.md argues every range). On each: a heave step 1 -> 1.5 m and a yaw step "
+        "0 -> 0.5 rad judged against Section 5 (Tp, %OS, 2 % Ts), and Scenarios I and II; nonlinear, closed loop, sensors "
+        "on. The margins are the linear analysis's (section 7), not judged per vehicle. {}",
+        u.runs.front().outcomes.size(), u.uncertainty.parameters.size(), vehicle::to_string(u.uncertainty.sampling), u.seed,
+        u.robust_tuning));
+    doc.table(pass_rate_table(u));
+    doc.table(percentile_table(u));
+    doc.table(driver_table(u, u.runs.size() > 1 ? u.runs[1] : u.runs.front()));
+    figure(doc, "fig_uncertain_steps");
+    figure(doc, "fig_uncertain_yaw");
+    doc.paragraph(uncertain_paragraph(u));
+  }
+
   doc.heading(2, "Run");
-  doc.code(fmt::format("microrov reproduce --out {} --models {} --seed {} --runs {} --agents {} --iterations {}", s.out, s.models,
-                       s.seed, s.runs, s.agents, s.iterations));
+  doc.code(fmt::format("microrov reproduce --out {} --models {} --seed {} --runs {} --agents {} --iterations {} --ensemble {}", s.out,
+                       s.models, s.seed, s.runs, s.agents, s.iterations, s.ensemble));
   {
     std::vector<std::string> items;
     for (const auto& [stage, secs] : r.timings_s) items.push_back(fmt::format("{}: {:.2f} s", stage, secs));

@@ -3,6 +3,7 @@
 #include <pagmo/config.hpp>
 
 #include "cli_support.hpp"
+#include "ensemble_json.hpp"
 #include "microrov/control/specs.hpp"
 #include "reproduce_pipeline.hpp"
 
@@ -242,6 +243,27 @@ nlohmann::json results_json(const Results& r) {
                          {"source", r.feed_forward_source},
                          {"yaw_peak_rad", {{"without", pk0}, {"with", pk1}, {"reduction_pct", 100.0 * (1.0 - pk1 / pk0)}}},
                          {"yaw_rms_rad", {{"without", rms0}, {"with", rms1}, {"reduction_pct", 100.0 * (1.0 - rms1 / rms0)}}}};
+  }
+  if (r.uncertain) {
+    const UncertainVehicles& u = *r.uncertain;
+    json runs = json::array();
+    for (const EnsembleRun& run : u.runs)
+      runs.push_back({{"controller", run.label},
+                      {"heave_pi", {{"kp", run.gains.heave.kp}, {"ki", run.gains.heave.ki}}},
+                      {"yaw_pi", {{"kp", run.gains.yaw.kp}, {"ki", run.gains.yaw.ki}}},
+                      {"ff", run.gains.heave_to_yaw_ff},
+                      {"nominal", outcome_json(run.nominal)},
+                      {"failed", run.summary.failed},
+                      {"pass_rates", pass_rates_json(run.summary)},
+                      {"metrics", metrics_json(run.summary)},
+                      {"drivers", drivers_json(run.summary)}});
+    j["uncertain_vehicles"] = {{"size", s.ensemble},
+                               {"seed", u.seed},
+                               {"sampling", vehicle::to_string(u.uncertainty.sampling)},
+                               {"uncertainty", u.uncertainty.source},
+                               {"parameters", parameters_json(u.uncertainty)},
+                               {"robust_tuning", u.robust_tuning},
+                               {"runs", runs}};
   }
   j["timings_s"] = r.timings_s;
   return j;

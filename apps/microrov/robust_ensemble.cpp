@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "cli_support.hpp"
+#include "ensemble_json.hpp"
 #include "microrov/ensemble/ensemble.hpp"
 #include "microrov/io/atomic_file.hpp"
 #include "microrov/scaleout/cluster.hpp"
@@ -46,28 +47,6 @@ Setup resolve(const EnsembleArgs& a) {
   if (!a.worst_dir.empty() && std::filesystem::exists(a.worst_dir) && !std::filesystem::is_directory(a.worst_dir))
     throw InputError("--worst-dir: " + a.worst_dir + " is not a directory");
   return s;
-}
-
-json step_json(const ensemble::StepMetrics& m) {
-  return {{"peak_time_s", number(m.peak_time_s)}, {"overshoot_pct", number(m.overshoot_pct)}, {"settling_time_s", number(m.settling_time_s)}};
-}
-
-json outcome_json(const ensemble::SampleOutcome& o) {
-  return {{"index", o.index},
-          {"sensor_seed", o.sensor_seed},
-          {"failure", o.completed() ? json(nullptr) : json(ensemble::to_string(o.failure))},
-          {"heave", step_json(o.heave)},
-          {"yaw", step_json(o.yaw)},
-          {"scenario1", {{"yaw_peak_rad", number(o.scenario1_yaw_peak_rad)}, {"yaw_rms_rad", number(o.scenario1_yaw_rms_rad)},
-                         {"saturated_s", number(o.scenario1_saturated_s)}}},
-          {"scenario2", {{"depth_peak_m", number(o.scenario2_depth_peak_m)}, {"depth_rms_m", number(o.scenario2_depth_rms_m)},
-                         {"saturated_s", number(o.scenario2_saturated_s)}}},
-          {"pass", {{"heave", {{"peak_time", o.heave_pass.peak_time}, {"overshoot", o.heave_pass.overshoot},
-                                {"settling_time", o.heave_pass.settling_time}}},
-                    {"yaw", {{"peak_time", o.yaw_pass.peak_time}, {"overshoot", o.yaw_pass.overshoot},
-                              {"settling_time", o.yaw_pass.settling_time}}},
-                    {"all", o.all()}}},
-          {"score", number(o.score)}};
 }
 
 json specs_json(const control::AxisSpecs& s) {
@@ -160,21 +139,7 @@ void run_ensemble(const EnsembleArgs& a, const ensemble::Gains& g, const json& g
     error += o.failure == ensemble::Failure::error;
   }
   if (a.json) {
-    json params = json::array();
-    for (const auto& p : s.uncertainty.parameters)
-      params.push_back({{"key", p.key},
-                        {"distribution", p.kind == vehicle::ParameterDistribution::Kind::uniform ? "uniform" : "normal"},
-                        {"nominal", p.nominal},
-                        {"lo", p.lo},
-                        {"hi", p.hi},
-                        {"sigma", p.sigma}});
-    json pass = json::array(), metrics = json::array(), drivers = json::array(), worst = json::array();
-    for (const ensemble::PassRate& p : sum.pass)
-      pass.push_back({{"spec", p.spec}, {"passed", p.passed}, {"total", p.total}, {"rate", p.rate}, {"interval", {p.interval.lo, p.interval.hi}}});
-    for (const ensemble::MetricSummary& m : sum.metrics)
-      metrics.push_back({{"metric", m.metric}, {"p5", number(m.p5)}, {"p50", number(m.p50)}, {"p95", number(m.p95)}, {"worst", number(m.worst)}});
-    for (const ensemble::Driver& dr : sum.drivers)
-      drivers.push_back({{"parameter", dr.parameter}, {"rho_score", dr.rho_score}, {"rho_failure", dr.rho_failure}});
+    json worst = json::array();
     for (std::size_t k = 0; k < sum.worst.size(); ++k) {
       json w = outcome_json(outcomes[sum.worst[k]]);
       w["file"] = k < worst_files.size() ? json(worst_files[k]) : json(nullptr);
@@ -185,16 +150,16 @@ void run_ensemble(const EnsembleArgs& a, const ensemble::Gains& g, const json& g
                                {"sampling", vehicle::to_string(d.sampling)},
                                {"vehicle", s.vehicle_source},
                                {"uncertainty", s.uncertainty.source},
-                               {"parameters", params}}},
+                               {"parameters", parameters_json(s.uncertainty)}}},
                  {"gains", gains},
                  {"experiments", {{"depth_m", e.depth_m}, {"heave_step_m", e.heave_step_m}, {"yaw_step_rad", e.yaw_step_rad},
                                   {"step_horizon_s", e.step_horizon_s}, {"scenarios", {1, 2}}, {"sensors", "on"}}},
                  {"specs", {{"heave", specs_json(e.heave)}, {"yaw", specs_json(e.yaw)}}},
                  {"nominal", outcome_json(nominal)},
                  {"failed", {{"total", sum.failed}, {"cannot_trim", trim}, {"diverged", diverged}, {"error", error}}},
-                 {"pass_rates", pass},
-                 {"metrics", metrics},
-                 {"drivers", drivers},
+                 {"pass_rates", pass_rates_json(sum)},
+                 {"metrics", metrics_json(sum)},
+                 {"drivers", drivers_json(sum)},
                  {"worst", worst},
                  {"csv", a.csv.empty() ? json(nullptr) : json(a.csv)},
                  {"timing", {{"seconds", seconds}, {"vehicles_per_second", static_cast<double>(a.size + 1) / seconds},
