@@ -38,13 +38,17 @@ State derivative(const VehicleParams& p, const State& x, const Commands& u) {
   d.thrust_right = (static_thrust(p.rear, u.right) - x.thrust_right) / p.rear.time_constant_s;
 
   // Surge: the rear pair's common-mode thrust against the frame's drag and the tether's, which
-  // grows with the tether paid out (depth plus horizontal range from the launch point).
-  const double range = std::hypot(x.north, x.east);
-  const double surge_drag = p.surge_linear_drag_n_s_per_m * x.u +
-                            (p.surge_quadratic_drag_n_s2_per_m2 + p.tether_surge_drag_n_s2_per_m3 * (paid_out + range)) * x.u * std::abs(x.u);
-  d.u = (x.thrust_left + x.thrust_right - surge_drag) / (p.mass_kg + p.surge_added_mass_kg);
-  d.north = x.u * std::cos(x.psi);
-  d.east = x.u * std::sin(x.psi);
+  // grows with the tether paid out (depth plus horizontal range from the launch point). At rest
+  // with no common-mode thrust (depth and heading holds) every term below is zero: skipping the
+  // range and the track's cos/sin, most of this function's cost, changes no result.
+  if (x.u != 0.0 || x.thrust_left + x.thrust_right != 0.0) {
+    const double range = std::hypot(x.north, x.east);
+    const double surge_drag = p.surge_linear_drag_n_s_per_m * x.u +
+                              (p.surge_quadratic_drag_n_s2_per_m2 + p.tether_surge_drag_n_s2_per_m3 * (paid_out + range)) * x.u * std::abs(x.u);
+    d.u = (x.thrust_left + x.thrust_right - surge_drag) / (p.mass_kg + p.surge_added_mass_kg);
+    d.north = x.u * std::cos(x.psi);
+    d.east = x.u * std::sin(x.psi);
+  }
 
   d.psi = x.r;
   const double yaw_torque = p.thruster_arm_m * (x.thrust_left - x.thrust_right);
