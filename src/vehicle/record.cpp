@@ -15,9 +15,13 @@ Record::Record(std::vector<std::string> columns) : columns_(std::move(columns)),
   }
 }
 
-void Record::add_row(const std::vector<double>& values) {
+void Record::add_row(std::span<const double> values) {
   if (values.size() != columns_.size()) throw std::invalid_argument("Record: row has the wrong number of values");
   for (std::size_t i = 0; i < values.size(); ++i) data_[i].push_back(values[i]);
+}
+
+void Record::reserve(std::size_t rows) {
+  for (std::vector<double>& c : data_) c.reserve(rows);
 }
 
 const std::vector<double>& Record::column(const std::string& name) const {

@@ -1,5 +1,6 @@
 #include "microrov/vehicle/scenario.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -12,8 +13,9 @@ namespace microrov::vehicle {
 namespace {
 constexpr double na = std::numeric_limits<double>::quiet_NaN();
 
-std::vector<double> row(double t, const Measurement& m, double depth_sp, double yaw_sp, double u_heave, double u_yaw,
-                        const Truth& tr) {
+// One telemetry row (telemetry_columns()), built on the stack: a run appends thousands.
+std::array<double, 15> row(double t, const Measurement& m, double depth_sp, double yaw_sp, double u_heave, double u_yaw,
+                           const Truth& tr) {
   return {t, m.depth_m, m.yaw_rad, depth_sp, yaw_sp, u_heave, u_yaw, m.yaw_rate_rad_s, tr.depth_m, tr.yaw_rad,
           tr.heave_velocity_m_s, tr.yaw_rate_rad_s, tr.thrust_vertical_n, tr.thrust_left_n, tr.thrust_right_n};
 }
@@ -65,6 +67,7 @@ Record run_open_loop(Plant& plant, const VehicleParams& p, const OpenLoopOptions
   const std::vector<double> u = excitation::multistep(ex);
   const Commands hold = plant.settle(opt.depth_m, std::nullopt);
   Record rec(telemetry_columns());
+  rec.reserve(u.size());
   for (std::size_t k = 0; k < u.size(); ++k) {
     const double u_heave = hold.vertical + (opt.axis == Axis::heave ? u[k] : 0.0);
     const double u_yaw = opt.axis == Axis::yaw ? u[k] : 0.0;
@@ -113,6 +116,7 @@ Record run_closed_loop(Plant& plant, const VehicleParams& p, const ClosedLoopOpt
 
   Record rec(telemetry_columns());
   const std::size_t n = control_steps(opt.duration_s, period);
+  rec.reserve(n);
   for (std::size_t k = 0; k < n; ++k) {
     const double t = plant.time();
     const Measurement m = plant.measure();

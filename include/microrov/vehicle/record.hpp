@@ -2,8 +2,10 @@
 // the ground station also writes, plus a JSON sidecar with what produced it (seed, config).
 #pragma once
 
+#include <initializer_list>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -15,7 +17,10 @@ class Record {
 
   // One row, in column order. A NaN marks "not applicable" (e.g. a setpoint in an open-loop
   // experiment) and is written as an empty field.
-  void add_row(const std::vector<double>& values);
+  void add_row(std::span<const double> values);
+  void add_row(std::initializer_list<double> values) { add_row(std::span<const double>(values.begin(), values.size())); }
+  // Room for this many rows, so that a run of known length appends without reallocating.
+  void reserve(std::size_t rows);
 
   const std::vector<std::string>& columns() const { return columns_; }
   std::size_t rows() const { return data_.empty() ? 0 : data_.front().size(); }
