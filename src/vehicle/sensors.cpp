@@ -13,7 +13,10 @@ std::mt19937_64 stream(std::uint64_t seed, std::uint64_t id) {
 constexpr double eps_t = 1e-9;  // sample instants are compared with a tolerance of a nanosecond
 }  // namespace
 
-DepthSensor::DepthSensor(const DepthSensorParams& p, std::uint64_t seed) : p_(p), rng_(stream(seed, 1)) {}
+// An ideal (disabled) sensor draws nothing, so it skips deriving its stream: a seed sequence over
+// the generator's 312 words, microseconds that a closed-loop evaluation pays four times.
+DepthSensor::DepthSensor(const DepthSensorParams& p, std::uint64_t seed)
+    : p_(p), rng_(p.enabled ? stream(seed, 1) : std::mt19937_64()) {}
 
 double DepthSensor::sample(double t, double true_depth_m) {
   if (!p_.enabled) return value_ = true_depth_m;
@@ -28,7 +31,7 @@ double DepthSensor::sample(double t, double true_depth_m) {
 }
 
 Gyro::Gyro(const GyroParams& p, std::uint64_t seed, double initial_heading_rad)
-    : p_(p), rng_(stream(seed, 2)), bias_(p.bias_initial_rad_s), heading_(initial_heading_rad) {}
+    : p_(p), rng_(p.enabled ? stream(seed, 2) : std::mt19937_64()), bias_(p.bias_initial_rad_s), heading_(initial_heading_rad) {}
 
 void Gyro::sample(double t, double true_rate_rad_s, double true_heading_rad) {
   if (!p_.enabled) {
