@@ -7,6 +7,8 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "microrov/vehicle/simulator.hpp"
+
 namespace microrov::vehicle {
 
 extern const char* const builtin_vehicle_config;  // generated from data/vehicle/microrov.toml
@@ -135,7 +137,9 @@ VehicleParams parse_onto(VehicleParams base, const std::string& text, const std:
 
 void validate(const VehicleParams& p, const std::string& source) {
   auto fail = [&](const std::string& key, const std::string& why) { throw ConfigError(source + ": key '" + key + "' " + why); };
-  if (p.internal_step_s > 0.01) fail("simulation.internal_step_s", "must be at most 0.01 s for RK4 to resolve the thruster lag");
+  if (!(p.internal_step_s <= max_internal_step(p) * (1.0 + 1e-9)))
+    fail("simulation.internal_step_s", "must be at most half the fastest time constant of the model (" + num(max_internal_step(p)) +
+                                           " s here) for RK4 to resolve it");
   const double control_period = 1.0 / p.control_rate_hz;
   const double ratio = control_period / p.internal_step_s;
   if (std::abs(ratio - std::round(ratio)) > 1e-6 * ratio || ratio < 1.0 - 1e-9)

@@ -1,5 +1,6 @@
 #include "microrov/vehicle/simulator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -82,6 +83,30 @@ Measurement Simulator::measure() {
 
 Truth Simulator::truth() const {
   return {x_.z, x_.w, x_.psi, x_.r, x_.thrust_vertical, x_.thrust_left, x_.thrust_right, x_.u, x_.north, x_.east};
+}
+
+double fastest_time_constant(const VehicleParams& p) {
+  double tau = std::min(p.vertical.time_constant_s, p.rear.time_constant_s);
+  if (p.tether_depth_lag_s > 0.0) tau = std::min(tau, p.tether_depth_lag_s);
+  auto drag = [&tau](double inertia, double linear_drag) {
+    if (linear_drag > 0.0) tau = std::min(tau, inertia / linear_drag);
+  };
+  drag(p.mass_kg + p.added_mass_kg, p.heave_linear_drag_n_s_per_m);
+  drag(p.yaw_inertia_kg_m2 + p.added_yaw_inertia_kg_m2, p.yaw_linear_drag_n_m_s_per_rad);
+  drag(p.mass_kg + p.surge_added_mass_kg, p.surge_linear_drag_n_s_per_m);
+  return tau;
+}
+
+double max_internal_step(const VehicleParams& p) { return 0.5 * fastest_time_constant(p); }
+
+double fast_step(const VehicleParams& p) {
+  const double period = 1.0 / p.control_rate_hz;
+  const double bound = std::min({max_internal_step(p), 1.0 / p.depth_sensor.rate_hz, 1.0 / p.gyro.rate_hz});
+  if (!(bound > 0.0)) throw std::invalid_argument("fast_step: the model has a zero time constant");
+  // The fewest whole steps per control period that respect the bound (a part in 1e9 of slack so
+  // that a period exactly twice the bound takes two steps, not three).
+  const double n = std::max(1.0, std::ceil(period / bound * (1.0 - 1e-9)));
+  return period / n;
 }
 
 }  // namespace microrov::vehicle

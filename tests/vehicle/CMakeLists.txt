@@ -3,6 +3,7 @@ add_executable(vehicle_tests
   coupled_loop_test.cpp
   config_test.cpp
   dynamics_test.cpp
+  fast_step_test.cpp
   scenario_metrics_test.cpp
   scenario_test.cpp
   simulator_test.cpp

@@ -49,6 +49,18 @@ TEST(Config, ErrorsNameFileLineAndKey) {
   EXPECT_NE(error_of("[simulation]\ninternal_step_s = 0.0007\n").find("simulation.control_rate_hz"), std::string::npos);
 }
 
+// RK4 must resolve the fastest time constant (the thruster lag, 0.05 s): steps up to half of it.
+TEST(Config, InternalStepIsBoundedByTheFastestTimeConstant) {
+  EXPECT_DOUBLE_EQ(parse_config("[simulation]\ninternal_step_s = 0.02\n", "my.toml").internal_step_s, 0.02);
+  EXPECT_EQ(error_of("[simulation]\ninternal_step_s = 0.04\ncontrol_rate_hz = 25\n"),
+            "my.toml: key 'simulation.internal_step_s' must be at most half the fastest time constant of the model "
+            "(0.025 s here) for RK4 to resolve it");
+  EXPECT_NE(error_of("[thrusters.rear]\ntime_constant_s = 0.01\n[simulation]\ninternal_step_s = 0.01\ncontrol_rate_hz = 100\n")
+                .find("(0.005 s here)"),
+            std::string::npos);
+  EXPECT_EQ(error_of("[thrusters.rear]\ntime_constant_s = 0.01\n[simulation]\ninternal_step_s = 0.005\ncontrol_rate_hz = 100\n"), "");
+}
+
 TEST(Config, MissingFileIsNamed) {
   try {
     load_config("/nonexistent/vehicle.toml");

@@ -34,4 +34,20 @@ class Simulator : public Plant {
   Gyro gyro_;
 };
 
+// The fastest first-order time constant of the model at rest: the thruster lags, the hanging
+// tether's depth lag and inertia over linear drag in heave, yaw and surge. On the built-in
+// vehicle it is the thruster lag, 0.05 s.
+double fastest_time_constant(const VehicleParams& p);
+
+// The coarsest RK4 step that resolves it: half of it. On a lag RK4's one-step error is then
+// below (h/tau)^5 / 120 = 2.6e-4 of the step's change; validate() refuses coarser steps.
+double max_internal_step(const VehicleParams& p);
+
+// The step of the fast paths (tune::NonlinearEvaluator, ensembles of Scenario runs): the largest
+// that divides the control period into whole steps, commands changing only on step boundaries,
+// and is at most max_internal_step and the sensor periods. 20 ms for the built-in vehicle at
+// 50 Hz (docs/vehicle-model.md). Set it in the parameters, p.internal_step_s = fast_step(p), so
+// that the run replays from its configuration through the same Simulator.
+double fast_step(const VehicleParams& p);
+
 }  // namespace microrov::vehicle
