@@ -221,13 +221,14 @@ void LinearEvaluator::response(double kp, double ki, std::vector<double>& t, std
 }
 
 NonlinearEvaluator::NonlinearEvaluator(const vehicle::VehicleParams& p, vehicle::Axis axis, const StepExperiment& e,
-                                       double step, double depth_m, vehicle::PiGains other_loop)
+                                       double step, double depth_m, vehicle::PiGains other_loop, Integration integration)
     : p_(p), axis_(axis), e_(e), step_(step), depth_(depth_m), other_(other_loop) {
   check_experiment(e);
   if (!(std::abs(step) > 0.0)) throw std::invalid_argument("NonlinearEvaluator: step must be non-zero");
   p_.depth_sensor.enabled = false;
   p_.gyro.enabled = false;
   p_.control_rate_hz = 1.0 / e.dt;
+  if (integration == Integration::fast_step) p_.internal_step_s = vehicle::fast_step(p_);
   vehicle::validate(p_, "NonlinearEvaluator");
 }
 

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 
 #include "microrov/lti/interconnect.hpp"
 #include "microrov/lti/loop_analysis.hpp"
@@ -88,6 +90,35 @@ TEST(NonlinearEvaluator, CostIsCloseToTheLinearModelsForSmallSteps) {
   const double c_lin = LinearEvaluator(vehicle::paper_heave(), e)(400.0, 104.0);
   EXPECT_TRUE(std::isfinite(c_nl));
   EXPECT_NEAR(c_nl, c_lin, 0.5 * c_lin);
+}
+
+// The evaluator integrates at vehicle::fast_step (one RK4 step per 10 ms control period); its ITAE
+// agrees with the 1 ms integration it replaced for the paper's gains and a pair that saturates.
+TEST(NonlinearEvaluator, FastStepKeepsTheCostOfTheOneMillisecondIntegration) {
+  const vehicle::VehicleParams& p = vehicle::default_params();
+  ASSERT_DOUBLE_EQ(p.internal_step_s, 1e-3);
+  const StepExperiment e;
+  struct Case {
+    vehicle::PiGains heave, yaw;
+  };
+  const Case cases[] = {{vehicle::paper_heave_mpa, vehicle::paper_yaw_mpa},
+                        {vehicle::paper_heave_mprl, vehicle::paper_yaw_mprl},
+                        {{1500.0, 400.0}, {900.0, 250.0}}};
+  double worst = 0.0;
+  for (const Case& c : cases) {
+    for (const vehicle::Axis axis : {vehicle::Axis::heave, vehicle::Axis::yaw}) {
+      const bool heave = axis == vehicle::Axis::heave;
+      const vehicle::PiGains own = heave ? c.heave : c.yaw, other = heave ? c.yaw : c.heave;
+      const NonlinearEvaluator fast(p, axis, e, 0.5, 1.0, other);
+      const NonlinearEvaluator ref(p, axis, e, 0.5, 1.0, other, NonlinearEvaluator::Integration::configured_step);
+      EXPECT_DOUBLE_EQ(fast.internal_step_s(), 0.01);
+      EXPECT_DOUBLE_EQ(ref.internal_step_s(), 1e-3);
+      const double cf = fast(own.kp, own.ki), cr = ref(own.kp, own.ki);
+      EXPECT_NEAR(cf, cr, 0.01 * cr) << (heave ? "heave " : "yaw ") << own.kp << ", " << own.ki;
+      worst = std::max(worst, std::abs(cf - cr) / cr);
+    }
+  }
+  std::cout << "ITAE: largest relative deviation from the 1 ms integration " << worst << "\n";
 }
 
 }  // namespace

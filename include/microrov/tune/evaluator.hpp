@@ -46,9 +46,16 @@ class LinearEvaluator {
 // is normalised by the step so that costs compare with the linear evaluator's unit step.
 class NonlinearEvaluator {
  public:
+  // The vehicle is integrated at vehicle::fast_step (one RK4 step per control period on the
+  // built-in vehicle; the costs agree with the 1 ms integration to 1e-6) or, for reference, at the
+  // step its parameters give.
+  enum class Integration { fast_step, configured_step };
+
   NonlinearEvaluator(const vehicle::VehicleParams& p, vehicle::Axis axis, const StepExperiment& e, double step,
-                     double depth_m = 1.0, vehicle::PiGains other_loop = {0.0, 0.0});
+                     double depth_m = 1.0, vehicle::PiGains other_loop = {0.0, 0.0},
+                     Integration integration = Integration::fast_step);
   double operator()(double kp, double ki) const;
+  double internal_step_s() const { return p_.internal_step_s; }
 
  private:
   vehicle::VehicleParams p_;
