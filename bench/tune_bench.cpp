@@ -4,6 +4,7 @@
 
 #include "microrov/tune/campaign.hpp"
 #include "microrov/tune/evaluator.hpp"
+#include "microrov/vehicle/config.hpp"
 #include "microrov/vehicle/paper_models.hpp"
 
 namespace {
@@ -20,6 +21,27 @@ void BM_ItaeEvaluation_Eq30(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ItaeEvaluation_Eq30)->Unit(benchmark::kMicrosecond);
+
+// The same ITAE on the nonlinear vehicle (heave step of 0.5 m at 1 m, paper MPA gains, yaw loop
+// closed with its MPA gains): what `tune --evaluator nonlinear` pays per evaluation, at the fast
+// step and, for reference, at the vehicle's 1 ms step.
+void nonlinear_itae(benchmark::State& state, tune::NonlinearEvaluator::Integration integration) {
+  const tune::NonlinearEvaluator ev(vehicle::default_params(), vehicle::Axis::heave, tune::StepExperiment{}, 0.5, 1.0,
+                                    vehicle::paper_yaw_mpa, integration);
+  double kp = 400.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(ev(kp, 104.0));
+    kp = kp == 400.0 ? 399.0 : 400.0;
+  }
+}
+void BM_NonlinearItaeEvaluation_Heave(benchmark::State& state) {
+  nonlinear_itae(state, tune::NonlinearEvaluator::Integration::fast_step);
+}
+BENCHMARK(BM_NonlinearItaeEvaluation_Heave)->Unit(benchmark::kMicrosecond);
+void BM_NonlinearItaeEvaluation_Heave_1ms(benchmark::State& state) {
+  nonlinear_itae(state, tune::NonlinearEvaluator::Integration::configured_step);
+}
+BENCHMARK(BM_NonlinearItaeEvaluation_Heave_1ms)->Unit(benchmark::kMicrosecond);
 
 // Table 3: heave [20, 400] and yaw [50, 300], 10 runs x 50 agents x 50 iterations each, MPA,
 // runs in parallel on the cores available.
