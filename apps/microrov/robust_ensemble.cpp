@@ -126,7 +126,8 @@ void run_ensemble(const EnsembleArgs& a, const ensemble::Gains& g, const json& g
           "Rank {} of the worst: score {} (worst spec ratio; above 1 fails){}.\nReplay: {}",
           o.index, a.size, vehicle::to_string(d.sampling), a.seed, s.vehicle_source, s.uncertainty.source, k + 1, text(o.score),
           o.completed() ? "" : std::string(", ") + ensemble::to_string(o.failure), replay_command(o, g, file));
-      io::write_file_atomically(file, vehicle::format_config(vehicle::sample(s.nominal, s.uncertainty, d, o.index).params, comment));
+      io::write_file_atomically(
+          file, vehicle::format_config(ensemble::as_flown(vehicle::sample(s.nominal, s.uncertainty, d, o.index).params, e), comment));
       worst_files.push_back(file);
     }
   }

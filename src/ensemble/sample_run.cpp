@@ -100,10 +100,17 @@ const char* to_string(Failure f) {
   return "error";
 }
 
-SampleOutcome run_sample(const vehicle::VehicleParams& p, std::uint64_t sensor_seed, const Gains& g, const Experiments& e) {
+vehicle::VehicleParams as_flown(const vehicle::VehicleParams& p, const Experiments& e) {
+  vehicle::VehicleParams q = p;
+  if (e.fast_step) q.internal_step_s = vehicle::fast_step(p);
+  return q;
+}
+
+SampleOutcome run_sample(const vehicle::VehicleParams& given, std::uint64_t sensor_seed, const Gains& g, const Experiments& e) {
   SampleOutcome out;
   out.sensor_seed = sensor_seed;
   try {
+    const vehicle::VehicleParams p = as_flown(given, e);
     vehicle::ClosedLoopOptions heave = loop(1, g);
     heave.depth = {{0.0, step_start_s}, {e.depth_m, e.depth_m + e.heave_step_m}};
     heave.yaw_sp = {{0.0}, {0.0}};

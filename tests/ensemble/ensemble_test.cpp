@@ -25,9 +25,10 @@ vehicle::Uncertainty narrow(double mass_pct) {
 }
 
 TEST(Ensemble, SampleRunsArePlainSimulatorRuns) {
-  const vehicle::VehicleParams& p = vehicle::default_params();
   const Gains g{{300.0, 60.0}, {200.0, 40.0}, 0.1};
-  const SampleOutcome o = run_sample(p, 5, g);
+  const SampleOutcome o = run_sample(vehicle::default_params(), 5, g);
+  const vehicle::VehicleParams p = as_flown(vehicle::default_params(), {});
+  EXPECT_EQ(p.internal_step_s, 0.02);  // one RK4 step per 50 Hz control period
   ASSERT_TRUE(o.completed());
   for (int scenario : {1, 2}) {
     vehicle::ClosedLoopOptions opt = vehicle::default_scenario(scenario);
@@ -50,10 +51,11 @@ TEST(Ensemble, SampleRunsArePlainSimulatorRuns) {
     }
   }
   // An ensemble without uncertain parameters is the nominal vehicle, sample after sample.
-  const vehicle::Uncertainty none = vehicle::parse_uncertainty("", "none.toml", p);
+  const vehicle::VehicleParams& nominal = vehicle::default_params();
+  const vehicle::Uncertainty none = vehicle::parse_uncertainty("", "none.toml", nominal);
   const vehicle::EnsembleDesign d = vehicle::design(none, 2, 9);
-  const std::vector<SampleOutcome> runs = run_samples(p, none, d, 0, 2, g);
-  const SampleOutcome direct = run_sample(p, vehicle::sample(p, none, d, 1).sensor_seed, g);
+  const std::vector<SampleOutcome> runs = run_samples(nominal, none, d, 0, 2, g);
+  const SampleOutcome direct = run_sample(nominal, vehicle::sample(nominal, none, d, 1).sensor_seed, g);
   EXPECT_EQ(runs[1].to_numbers().size(), SampleOutcome::numbers);
   for (std::size_t k = 1; k < SampleOutcome::numbers; ++k) EXPECT_TRUE(same_bits(runs[1].to_numbers()[k], direct.to_numbers()[k])) << k;
 }

@@ -28,7 +28,12 @@ struct Experiments {
   double step_horizon_s = 30.0;
   control::AxisSpecs heave = control::heave_specs;  // time-domain criteria only: margins are the
   control::AxisSpecs yaw = control::yaw_specs;      // linear analysis's (microrov robust)
+  bool fast_step = true;  // integrate at vehicle::fast_step (metrics within 3e-5 of the 1 ms step)
 };
+
+// The vehicle as the experiments integrate it: its own parameters at vehicle::fast_step unless
+// e.fast_step is false. What a sample written out for replay must carry.
+vehicle::VehicleParams as_flown(const vehicle::VehicleParams& p, const Experiments& e);
 
 enum class Failure { none, cannot_trim, diverged, error };
 const char* to_string(Failure f);
@@ -63,7 +68,7 @@ struct SampleOutcome {
   static constexpr std::size_t numbers = 23;
 };
 
-// The experiments on one vehicle; `sensor_seed` seeds its sensors' noise.
+// The experiments on as_flown(p, e); `sensor_seed` seeds its sensors' noise.
 SampleOutcome run_sample(const vehicle::VehicleParams& p, std::uint64_t sensor_seed, const Gains& g, const Experiments& e = {});
 
 }  // namespace microrov::ensemble
