@@ -104,7 +104,7 @@ void add_reproduce(CLI::App& app) {
   sub->add_option("--decimate", args->s.decimate, "Identification rate: keep every N-th 50 Hz sample")->default_val(10);
   sub->add_option("--mprl-steps", args->s.mprl_steps, "MPRL grid points per gain")->default_val(60);
   sub->add_option("--ensemble", args->s.ensemble, "Uncertain vehicles each controller flies in section 8 (0: no section 8)")
-      ->default_val(60);
+      ->default_val(200);
   sub->add_flag("--no-peers", args->no_peers, "MPA only: skip the pagmo peers");
   sub->add_flag("--no-figures", args->no_figures, "Skip the gnuplot figures");
   sub->add_flag("--quiet", args->quiet, "No progress on stderr");

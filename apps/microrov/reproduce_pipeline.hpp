@@ -35,7 +35,7 @@ struct ReproduceSettings {
   unsigned mprl_steps = 60;     // MPRL grid per axis
   bool figures = true;
   bool verify = true;           // fly Scenarios I and II (false: models, gains and feed-forward only)
-  std::size_t ensemble = 60;    // uncertain vehicles per controller (0: no section 8)
+  std::size_t ensemble = 200;   // uncertain vehicles per controller (0: no section 8)
 };
 
 // One identified model with its validation.
