@@ -4,7 +4,8 @@ add_library(microrov_tune
   evaluator.cpp
   mpa.cpp
   mprl.cpp
-  problem.cpp)
+  problem.cpp
+  robust_cost.cpp)
 add_library(microrov::tune ALIAS microrov_tune)
 target_include_directories(microrov_tune PUBLIC ${PROJECT_SOURCE_DIR}/include)
 # pagmo from its static archive where there is one: the shared libpagmo builds the data of all its
