@@ -25,7 +25,7 @@ void Mpa::set_seed(unsigned seed) {
 std::string Mpa::get_extra_info() const {
   std::ostringstream os;
   os << "\tIterations: " << iterations_ << "\n\tP: " << p_ << "\n\tFADs: " << fads_ << "\n\tbeta: " << beta_
-     << "\n\tSeed: " << seed_ << "\n";
+     << "\n\tSeed: " << seed_ << "\n\tBatch evaluation: " << (bfe_ ? bfe_->get_name() : std::string("none")) << "\n";
   return os.str();
 }
 
@@ -70,13 +70,30 @@ pagmo::population Mpa::evolve(pagmo::population pop) const {
 
   // Clip, evaluate, keep the best, and apply the marine memory (an old slot survives only when
   // strictly better).
+  // With a bfe the clipped positions go out as one batch and the best is then updated in the same
+  // agent order as the serial loop does, so both paths give the same population bit for bit.
+  vector_double batch_x, batch_f;
   auto evaluate_and_remember = [&] {
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = 0; j < dim; ++j) prey[i][j] = std::clamp(prey[i][j], lb[j], ub[j]);
-      fit[i] = pop.get_problem().fitness(prey[i])[0];
-      if (fit[i] < best_f) {
-        best_f = fit[i];
-        best_x = prey[i];
+    if (bfe_) {
+      batch_x.resize(n * dim);
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < dim; ++j) batch_x[i * dim + j] = prey[i][j] = std::clamp(prey[i][j], lb[j], ub[j]);
+      batch_f = (*bfe_)(pop.get_problem(), batch_x);
+      for (std::size_t i = 0; i < n; ++i) {
+        fit[i] = batch_f[i];
+        if (fit[i] < best_f) {
+          best_f = fit[i];
+          best_x = prey[i];
+        }
+      }
+    } else {
+      for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = 0; j < dim; ++j) prey[i][j] = std::clamp(prey[i][j], lb[j], ub[j]);
+        fit[i] = pop.get_problem().fitness(prey[i])[0];
+        if (fit[i] < best_f) {
+          best_f = fit[i];
+          best_x = prey[i];
+        }
       }
     }
     for (std::size_t i = 0; i < n; ++i) {

@@ -207,6 +207,7 @@ CampaignResult tune_toy(const Aggregate& how) {
   s.lo = 0.0;
   s.hi = 400.0;
   s.seed = 11;
+  s.parallelism = Parallelism::batch;
   return run_campaign(RobustCost(toy_plants(), how), s);
 }
 

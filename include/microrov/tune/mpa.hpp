@@ -4,8 +4,15 @@
 // memory (greedy per slot, ties to the new position), saturation to the bounds before every
 // evaluation, two evaluations per agent per iteration (2 N T in all, counting pagmo's initial
 // evaluation of the population as the first pass).
+//
+// With a batch fitness evaluator (set_bfe) each pass evaluates all N positions as one batch
+// (pagmo::bfe: threads by default, any user-defined bfe such as one over processes) instead of
+// one by one; the positions, the order in which the best and the marine memory are updated and so
+// the results are the same bit for bit, provided the problem's fitness is a pure function.
 #pragma once
 
+#include <optional>
+#include <pagmo/bfe.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/rng.hpp>
 #include <random>
@@ -24,6 +31,10 @@ class Mpa {
   pagmo::population evolve(pagmo::population pop) const;
 
   void set_seed(unsigned seed);
+  // Evaluate each pass's positions as one batch through b (pagmo::bfe{} is pagmo's default_bfe:
+  // the problem's batch_fitness, else threads for a problem that is thread-safe enough).
+  void set_bfe(const pagmo::bfe& b) { bfe_ = b; }
+  bool has_bfe() const { return bfe_.has_value(); }
   unsigned get_seed() const { return seed_; }
   std::string get_name() const { return "MPA: Marine Predators Algorithm"; }
   std::string get_extra_info() const;
@@ -42,6 +53,7 @@ class Mpa {
   unsigned iterations_;
   double p_, fads_, beta_;
   unsigned seed_;
+  std::optional<pagmo::bfe> bfe_;
   mutable std::mt19937 engine_;
   mutable std::vector<double> log_;
 };
