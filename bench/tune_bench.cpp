@@ -1,10 +1,14 @@
-// Speed of tuning: one cost evaluation and the paper's whole Table 3 campaign.
+// Speed of tuning: one cost evaluation, the paper's whole Table 3 campaign, and robust campaigns
+// over an ensemble of linearised vehicles.
 // Run: build/release/bench/tune_bench
 #include <benchmark/benchmark.h>
 
 #include "microrov/tune/campaign.hpp"
 #include "microrov/tune/evaluator.hpp"
+#include "microrov/tune/robust_cost.hpp"
+#include "microrov/vehicle/config.hpp"
 #include "microrov/vehicle/paper_models.hpp"
+#include "microrov/vehicle/uncertainty.hpp"
 
 namespace {
 
@@ -39,6 +43,78 @@ void BM_Table3Campaign(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Table3Campaign)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+// The same with the runs in turn and each population a parallel batch: for a cost of 5 us a
+// batch of 50 is too small to hide handing it to the threads (about a fifth slower; why cheap
+// costs keep the runs in parallel).
+void BM_Table3Campaign_Batch(benchmark::State& state) {
+  const tune::LinearEvaluator heave(vehicle::paper_heave(), tune::StepExperiment{});
+  const tune::LinearEvaluator yaw(vehicle::paper_yaw(), tune::StepExperiment{});
+  tune::CampaignSettings s;
+  s.parallelism = tune::Parallelism::batch;
+  for (auto _ : state) {
+    s.lo = 20;
+    s.hi = 400;
+    tune::CampaignResult h = tune::run_campaign(std::cref(heave), s);
+    s.lo = 50;
+    s.hi = 300;
+    tune::CampaignResult y = tune::run_campaign(std::cref(yaw), s);
+    benchmark::DoNotOptimize(h);
+    benchmark::DoNotOptimize(y);
+  }
+}
+BENCHMARK(BM_Table3Campaign_Batch)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+// The heave loop's robust cost over `size` linearised vehicles of the built-in ensemble (seed 1).
+tune::RobustCost heave_ensemble(std::size_t size, const tune::Aggregate& how) {
+  const vehicle::VehicleParams nominal = vehicle::default_params();
+  const tune::Ensemble e = tune::make_ensemble(nominal, vehicle::default_uncertainty(nominal), size, 1);
+  return tune::RobustCost(tune::linear_plants(e.vehicles(), vehicle::Axis::heave, tune::StepExperiment{}), how);
+}
+
+// Building the ensemble: 32 sampled vehicles, each linearised and discretised.
+void BM_RobustEnsemble32(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(heave_ensemble(32, {tune::Aggregate::Kind::cvar, 0.9}));
+}
+BENCHMARK(BM_RobustEnsemble32)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// One robust cost: 32 evaluations and their CVaR.
+void BM_RobustCostEvaluation32(benchmark::State& state) {
+  const tune::RobustCost cost = heave_ensemble(32, {tune::Aggregate::Kind::cvar, 0.9});
+  double kp = 300.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(cost(kp, 104.0));
+    kp = kp == 300.0 ? 299.0 : 300.0;
+  }
+}
+BENCHMARK(BM_RobustCostEvaluation32)->Unit(benchmark::kMicrosecond);
+
+// The robust campaign of the issue: MPA, 50 agents x 50 iterations, ensemble of 32, linear
+// evaluator, CVaR at 0.9, one run; its populations evaluated in parallel batches (target 10 s on
+// a 2-core machine).
+void BM_RobustCampaign_1Run(benchmark::State& state) {
+  const tune::RobustCost cost = heave_ensemble(32, {tune::Aggregate::Kind::cvar, 0.9});
+  tune::CampaignSettings s;
+  s.runs = 1;
+  s.lo = 20;
+  s.hi = 400;
+  s.parallelism = state.range(0) ? tune::Parallelism::batch : tune::Parallelism::runs;
+  for (auto _ : state) benchmark::DoNotOptimize(tune::run_campaign(cost, s));
+}
+BENCHMARK(BM_RobustCampaign_1Run)->ArgName("batch")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+// The same with 4 runs: the runs in parallel (each evaluating serially) against the runs in turn
+// (each population a parallel batch), the choice docs/robust-tuning.md explains.
+void BM_RobustCampaign_4Runs(benchmark::State& state) {
+  const tune::RobustCost cost = heave_ensemble(32, {tune::Aggregate::Kind::cvar, 0.9});
+  tune::CampaignSettings s;
+  s.runs = 4;
+  s.lo = 20;
+  s.hi = 400;
+  s.parallelism = state.range(0) ? tune::Parallelism::batch : tune::Parallelism::runs;
+  for (auto _ : state) benchmark::DoNotOptimize(tune::run_campaign(cost, s));
+}
+BENCHMARK(BM_RobustCampaign_4Runs)->ArgName("batch")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 
