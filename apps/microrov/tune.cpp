@@ -13,6 +13,7 @@
 #include "microrov/tune/evaluator.hpp"
 #include "microrov/tune/robust_cost.hpp"
 #include "microrov/vehicle/config.hpp"
+#include "microrov/vehicle/linearize.hpp"
 #include "microrov/vehicle/uncertainty.hpp"
 #include "model_option.hpp"
 
@@ -88,16 +89,20 @@ Robust make_robust(const TuneArgs& a, const tune::StepExperiment& e) {
   const std::vector<vehicle::VehicleParams> vehicles = ensemble.vehicles();
   std::vector<tune::PlantCost> plants;
   std::function<double(double, double)> nominal_cost;
+  const double step = 0.5;
+  const vehicle::PiGains other = heave ? vehicle::paper_yaw_mpa : vehicle::paper_heave_mpa;
   try {
     if (a.evaluator == "linear") {
-      plants = tune::linear_plants(vehicles, axis, e);
-      nominal_cost = tune::linear_plants({nominal}, axis, e).front();
+      const vehicle::LinearModels m = vehicle::linearize(nominal, 1.0);
+      nominal_cost = tune::LinearEvaluator(heave ? m.heave : m.yaw, e);
     } else {
-      const double step = 0.5;
-      const vehicle::PiGains other = heave ? vehicle::paper_yaw_mpa : vehicle::paper_heave_mpa;
-      plants = tune::nonlinear_plants(vehicles, axis, e, step, 1.0, other);
       nominal_cost = tune::NonlinearEvaluator(nominal, axis, e, step, 1.0, other);
     }
+  } catch (const std::exception& ex) {
+    throw InputError(fmt::format("--robust: the nominal vehicle ({}): {}", a.config.empty() ? "built-in" : a.config, ex.what()));
+  }
+  try {
+    plants = a.evaluator == "linear" ? tune::linear_plants(vehicles, axis, e) : tune::nonlinear_plants(vehicles, axis, e, step, 1.0, other);
   } catch (const std::invalid_argument& ex) {
     throw InputError(fmt::format("--robust: {} (ensemble seed {}, uncertainty {})", ex.what(), a.ensemble_seed, u.source));
   }
