@@ -41,9 +41,9 @@ struct CampaignSettings {
 };
 
 struct RunResult {
-  std::uint64_t seed;
-  double kp, ki, cost;
-  unsigned long long evaluations;
+  std::uint64_t seed = 0;
+  double kp = 0.0, ki = 0.0, cost = 0.0;
+  unsigned long long evaluations = 0;
   std::vector<double> convergence;  // best cost after each evaluation
 };
 
@@ -51,8 +51,8 @@ struct CampaignResult {
   CampaignSettings settings;
   std::vector<RunResult> runs;
   RunResult best;
-  bool best_on_bound;  // a gain of the best run lies on (within 0.1 % of the range from) a bound
-  double mean, std, worst;  // of the runs' final costs (std with N - 1)
+  bool best_on_bound = false;  // a gain of the best run lies on (within 0.1 % of the range from) a bound
+  double mean = 0.0, std = 0.0, worst = 0.0;  // of the runs' final costs (std with N - 1)
 };
 
 // The algorithms of the comparison (Table 3's MPA and the peers), and a pagmo algorithm configured
