@@ -11,7 +11,9 @@
 #include "cli_support.hpp"
 #include "microrov/tune/campaign.hpp"
 #include "microrov/tune/evaluator.hpp"
+#include "microrov/tune/cluster_bfe.hpp"
 #include "microrov/tune/robust_cost.hpp"
+#include "microrov/scaleout/cluster.hpp"
 #include "microrov/vehicle/config.hpp"
 #include "microrov/vehicle/linearize.hpp"
 #include "microrov/vehicle/uncertainty.hpp"
@@ -200,8 +202,10 @@ void run(TuneArgs a) {
     robust.emplace(make_robust(a, e));
     cost = robust->cost;
     // An ensemble's cost is N evaluations: one run fills the cores with its batches (measured in
-    // docs/robust-tuning.md), and the runs go one after another.
+    // docs/robust-tuning.md), and the runs go one after another; under mpirun the batches are
+    // split over the ranks, every rank running the same campaign (tune/cluster_bfe.hpp).
     s.parallelism = tune::Parallelism::batch;
+    s.bfe = pagmo::bfe{tune::ClusterBfe{scaleout::cluster()}};
   } else if (a.evaluator == "linear") {
     cost = tune::LinearEvaluator(*plant, e);
   } else {
@@ -213,13 +217,14 @@ void run(TuneArgs a) {
                                     heave ? vehicle::paper_yaw_mpa : vehicle::paper_heave_mpa);
   }
   const std::string model = robust ? fmt::format("ensemble:{}", a.robust) : describe(a.model, a.axis);
+  const bool root = !robust || scaleout::cluster().is_root();  // only rank 0 prints
   if (a.algorithm == "all") {
     // The same campaign for every algorithm: the comparison table of equal budgets.
     nlohmann::json rows = nlohmann::json::array();
-    if (!a.json)
+    if (!a.json && root)
       fmt::print("{} loop ({}), {} runs x {} agents x {} iterations each ({} evaluations per run), {}\n", a.axis,
                  model, a.runs, a.agents, a.iterations, 2ull * a.agents * a.iterations, a.cost);
-    if (!a.json)
+    if (!a.json && root)
       fmt::print("{:<8} {:>10} {:>10} {:>12} {:>12} {:>10} {:>12} {:>8}\n", "method", "best kp", "best ki", "best", "mean", "std",
                  "worst", "seconds");
     for (const std::string& name : tune::algorithm_names()) {
@@ -234,11 +239,12 @@ void run(TuneArgs a) {
         j["elapsed_s"] = seconds;
         if (robust) j["robust"] = robust_json(*robust, r.best);
         rows.push_back(j);
-      } else {
+      } else if (root) {
         fmt::print("{:<8} {:>10.3f} {:>10.3f} {:>12.6g} {:>12.6g} {:>10.3g} {:>12.6g} {:>8.2f}{}\n", name, r.best.kp, r.best.ki,
                    r.best.cost, r.mean, r.std, r.worst, seconds, r.best_on_bound ? "  on bound" : "");
       }
     }
+    if (!root) return;
     if (robust && !a.json)
       fmt::print("robust {} vehicles ({}, ensemble seed {}, uncertainty {}), aggregate {}\n", robust->ensemble.samples.size(),
                  vehicle::to_string(robust->ensemble.uncertainty.sampling), robust->ensemble.design.seed,
@@ -255,6 +261,7 @@ void run(TuneArgs a) {
   const auto t0 = std::chrono::steady_clock::now();
   const tune::CampaignResult r = tune::run_campaign(cost, s);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!root) return;
 
   if (a.json) {
     nlohmann::json j = campaign_json(r, a.convergence);

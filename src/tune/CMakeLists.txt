@@ -1,5 +1,6 @@
 add_library(microrov_tune
   campaign.cpp
+  cluster_bfe.cpp
   cost.cpp
   evaluator.cpp
   mpa.cpp
@@ -25,5 +26,5 @@ if(MICROROV_PAGMO_ARCHIVE)
 else()
   set(pagmo_target Pagmo::pagmo)
 endif()
-target_link_libraries(microrov_tune PUBLIC microrov::lti microrov::vehicle microrov::control ${pagmo_target} Threads::Threads)
+target_link_libraries(microrov_tune PUBLIC microrov::lti microrov::vehicle microrov::control microrov::scaleout ${pagmo_target} Threads::Threads)
 microrov_warnings(microrov_tune)

@@ -10,10 +10,13 @@ target_precompile_headers(cli_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
 # run alone, not beside the other suites (the test presets run two tests at a time).
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
 
-# The scale-out: an ensemble on two ranks under mpirun gives the one-process JSON.
+# The scale-out: an ensemble and a robust campaign on two ranks under mpirun give the one-process JSON.
 set(run_mpi_equal ${CMAKE_COMMAND} -DMPIEXEC=${mpiexec} -DNP_FLAG=${MPIEXEC_NUMPROC_FLAG} -DNP=2 -DPROGRAM=$<TARGET_FILE:microrov>)
 add_test(NAME cli.RobustEnsembleOnTwoRanksEqualsOneProcess
          COMMAND ${run_mpi_equal} "-DARGS=robust;--ensemble;6;--heave-pi;400,104;--yaw-pi;270,68;--threads;1;--json"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_mpi_equal.cmake)
-set_tests_properties(cli.RobustEnsembleOnTwoRanksEqualsOneProcess PROPERTIES ENVIRONMENT "${mpi_env}" TIMEOUT 120
+add_test(NAME cli.TuneRobustOnTwoRanksEqualsOneProcess
+         COMMAND ${run_mpi_equal} "-DARGS=tune;--axis;yaw;--robust;8;--aggregate;cvar:0.75;--runs;2;--agents;10;--iterations;6;--json"
+                 -DIGNORE=elapsed_s -P ${CMAKE_CURRENT_SOURCE_DIR}/run_mpi_equal.cmake)
+set_tests_properties(cli.RobustEnsembleOnTwoRanksEqualsOneProcess cli.TuneRobustOnTwoRanksEqualsOneProcess PROPERTIES ENVIRONMENT "${mpi_env}" TIMEOUT 120
                      SKIP_REGULAR_EXPRESSION "SKIPPED: " RUN_SERIAL TRUE)

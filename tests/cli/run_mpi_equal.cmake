@@ -1,7 +1,7 @@
-# A command's JSON on one process and on ranks under mpirun must be equal but for "timing":
-# the scale-out gives the single-process answer. Skipped (a message CTest's
-# SKIP_REGULAR_EXPRESSION matches) when mpirun is missing.
-# cmake -DMPIEXEC=.. -DNP_FLAG=-n -DNP=2 -DPROGRAM=.. -DARGS=a;b -P run_mpi_equal.cmake
+# A command's JSON on one process and on ranks under mpirun must be equal but for its timing
+# keys (IGNORE, top level; default "timing"): the scale-out gives the single-process answer.
+# Skipped (a message CTest's SKIP_REGULAR_EXPRESSION matches) when mpirun is missing.
+# cmake -DMPIEXEC=.. -DNP_FLAG=-n -DNP=2 -DPROGRAM=.. -DARGS=a;b [-DIGNORE=k;l] -P run_mpi_equal.cmake
 cmake_minimum_required(VERSION 3.25)
 if(NOT MPIEXEC OR NOT EXISTS "${MPIEXEC}")
   message("SKIPPED: no mpirun (install openmpi-bin); the scale-out is not tested")
@@ -15,12 +15,17 @@ execute_process(COMMAND ${MPIEXEC} ${NP_FLAG} ${NP} ${PROGRAM} ${ARGS} RESULT_VA
 if(NOT rc2 EQUAL 0)
   message(FATAL_ERROR "${MPIEXEC} ${NP_FLAG} ${NP} ${PROGRAM} ${ARGS} exited with ${rc2}: ${err2}")
 endif()
-string(JSON processes GET "${many}" timing processes)
-if(NOT processes EQUAL NP)
-  message(FATAL_ERROR "under ${MPIEXEC} the command reports ${processes} processes, expected ${NP}")
+if(NOT DEFINED IGNORE)
+  set(IGNORE timing)
+  string(JSON processes GET "${many}" timing processes)
+  if(NOT processes EQUAL NP)
+    message(FATAL_ERROR "under ${MPIEXEC} the command reports ${processes} processes, expected ${NP}")
+  endif()
 endif()
-string(JSON one REMOVE "${one}" timing)
-string(JSON many REMOVE "${many}" timing)
+foreach(key IN LISTS IGNORE)
+  string(JSON one REMOVE "${one}" ${key})
+  string(JSON many REMOVE "${many}" ${key})
+endforeach()
 if(NOT one STREQUAL many)
   message(FATAL_ERROR "${NP} ranks gave another result than one process:\n--- one\n${one}\n--- ${NP} ranks\n${many}")
 endif()
