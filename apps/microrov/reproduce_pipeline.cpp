@@ -13,6 +13,7 @@
 #include "microrov/sysid/continuous.hpp"
 #include "microrov/sysid/order_selection.hpp"
 #include "microrov/tune/evaluator.hpp"
+#include "microrov/tune/robust_cost.hpp"
 #include "microrov/vehicle/config.hpp"
 #include "microrov/vehicle/coupled_loop.hpp"
 #include "microrov/vehicle/paper_models.hpp"
@@ -25,6 +26,8 @@ namespace {
 
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
+
+constexpr std::size_t robust_tuning_size = 16;  // vehicles the robust MPA tunes over
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -349,8 +352,35 @@ Results run_pipeline(const ReproduceSettings& s, const Progress& progress) {
   u.seed = s.seed;
   const vehicle::EnsembleDesign d = vehicle::design(u.uncertainty, s.ensemble, u.seed);
   for (std::size_t i = 0; i < s.ensemble; ++i) u.values.push_back(vehicle::sample(vehicle::default_params(), u.uncertainty, d, i).values);
-  const std::vector<std::pair<std::string, ensemble::Gains>> controllers{
-      {"MPRL", {h_mprl, y_mprl, 0.0}}, {"MPA", {h_mpa, y_mpa, 0.0}}, {"MPA + feed-forward", {h_mpa, y_mpa, r.feed_forward}}};
+  // Robust MPA: the same MPA minimising the CVaR of the ITAE over the linearisations of other
+  // vehicles of the same uncertainty (another seed, so that it is judged on vehicles it never saw).
+  const tune::Aggregate how{tune::Aggregate::Kind::cvar, 0.9};
+  const tune::Ensemble tuning = tune::make_ensemble(vehicle::default_params(), u.uncertainty, robust_tuning_size, s.seed + 1);
+  auto robust_mpa = [&](vehicle::Axis axis, double lo, double hi) {
+    tune::CampaignSettings cs;
+    cs.agents = s.agents;
+    cs.iterations = s.iterations;
+    cs.runs = 1;
+    cs.seed = s.seed;
+    cs.parallelism = tune::Parallelism::batch;  // one run, its populations over the cores
+    cs.lo = lo;
+    cs.hi = hi;
+    tune::StepExperiment e;
+    e.horizon_s = s.horizon_s;
+    const tune::RobustCost cost(tune::linear_plants(tuning.vehicles(), axis, e), how);
+    const tune::CampaignResult c = tune::run_campaign(cost, cs);
+    return vehicle::PiGains{c.best.kp, c.best.ki};
+  };
+  const vehicle::PiGains h_rob = robust_mpa(vehicle::Axis::heave, 20.0, 400.0), y_rob = robust_mpa(vehicle::Axis::yaw, 50.0, 300.0);
+  u.robust_tuning = fmt::format(
+      "Robust MPA is MPA ({} agents, {} iterations, one run, Table 3's bounds) minimising the {} of the ITAE over the "
+      "linearisations at 1 m of {} other vehicles of the same uncertainty (ensemble seed {}): heave kp {:.1f}, ki {:.1f}; "
+      "yaw kp {:.1f}, ki {:.1f}.",
+      s.agents, s.iterations, tune::to_string(how), robust_tuning_size, s.seed + 1, h_rob.kp, h_rob.ki, y_rob.kp, y_rob.ki);
+  const std::vector<std::pair<std::string, ensemble::Gains>> controllers{{"MPRL", {h_mprl, y_mprl, 0.0}},
+                                                                         {"MPA", {h_mpa, y_mpa, 0.0}},
+                                                                         {"MPA + feed-forward", {h_mpa, y_mpa, r.feed_forward}},
+                                                                         {"robust MPA", {h_rob, y_rob, 0.0}}};
   for (const auto& [label, g] : controllers) {
     EnsembleRun run;
     run.label = label;

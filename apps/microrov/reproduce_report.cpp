@@ -791,11 +791,19 @@ std::string uncertain_paragraph(const UncertainVehicles& u) {
   const ensemble::PassRate* weakest = &paper_mpa.summary.pass.front();
   for (const ensemble::PassRate& p : paper_mpa.summary.pass)
     if (p.spec != "all" && p.rate < weakest->rate) weakest = &p;
+  std::string robust;
+  for (const EnsembleRun& run : u.runs)
+    if (run.label == "robust MPA")
+      robust = fmt::format(
+          " Tuning for the ensemble moves the all-spec pass rate from {} (MPA) to {} (robust MPA): the robust cost is still "
+          "the ITAE, which rewards a small integrated error, not Section 5's settling band, so an ensemble buys the specs only "
+          "as far as the ITAE stands in for them.",
+          rate_text(paper_mpa.summary.pass.back()), rate_text(run.summary.pass.back()));
   return fmt::format(
       "{}. The paper tuned each loop on one linear model; on the vehicles a builder really has the MPA gains most often miss "
-      "{} ({}), and what moves the misses most is {} (rho {:.2f}). The best pass rate here is {}'s.",
+      "{} ({}), and what moves the misses most is {} (rho {:.2f}). The best pass rate here is {}'s.{}",
       text, weakest->spec, rate_text(*weakest), paper_mpa.summary.drivers.front().parameter, paper_mpa.summary.drivers.front().rho_score,
-      best->label);
+      best->label, robust);
 }
 
 void write_report(const Results& r, const nlohmann::json& j) {
