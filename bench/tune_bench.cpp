@@ -46,12 +46,12 @@ void BM_NonlinearItaeEvaluation_Heave_1ms(benchmark::State& state) {
 }
 BENCHMARK(BM_NonlinearItaeEvaluation_Heave_1ms)->Unit(benchmark::kMicrosecond);
 
-// Table 3: heave [20, 400] and yaw [50, 300], 10 runs x 50 agents x 50 iterations each, MPA,
-// runs in parallel on the cores available.
-void BM_Table3Campaign(benchmark::State& state) {
+// Table 3: heave [20, 400] and yaw [50, 300], 10 runs x 50 agents x 50 iterations each, MPA.
+void table3_campaign(benchmark::State& state, tune::Parallelism parallelism) {
   const tune::LinearEvaluator heave(vehicle::paper_heave(), tune::StepExperiment{});
   const tune::LinearEvaluator yaw(vehicle::paper_yaw(), tune::StepExperiment{});
   tune::CampaignSettings s;
+  s.parallelism = parallelism;
   for (auto _ : state) {
     s.lo = 20;
     s.hi = 400;
@@ -63,27 +63,15 @@ void BM_Table3Campaign(benchmark::State& state) {
     benchmark::DoNotOptimize(y);
   }
 }
+
+// The runs in parallel on the cores available.
+void BM_Table3Campaign(benchmark::State& state) { table3_campaign(state, tune::Parallelism::runs); }
 BENCHMARK(BM_Table3Campaign)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
-// The same with the runs in turn and each population a parallel batch: for a cost of 5 us a
-// batch of 50 is too small to hide handing it to the threads (about a fifth slower; why cheap
-// costs keep the runs in parallel).
-void BM_Table3Campaign_Batch(benchmark::State& state) {
-  const tune::LinearEvaluator heave(vehicle::paper_heave(), tune::StepExperiment{});
-  const tune::LinearEvaluator yaw(vehicle::paper_yaw(), tune::StepExperiment{});
-  tune::CampaignSettings s;
-  s.parallelism = tune::Parallelism::batch;
-  for (auto _ : state) {
-    s.lo = 20;
-    s.hi = 400;
-    tune::CampaignResult h = tune::run_campaign(std::cref(heave), s);
-    s.lo = 50;
-    s.hi = 300;
-    tune::CampaignResult y = tune::run_campaign(std::cref(yaw), s);
-    benchmark::DoNotOptimize(h);
-    benchmark::DoNotOptimize(y);
-  }
-}
+// The runs in turn and each population a parallel batch: for a cost of 5 us a batch of 50 is too
+// small to hide handing it to the threads (about a fifth slower; why cheap costs keep the runs in
+// parallel).
+void BM_Table3Campaign_Batch(benchmark::State& state) { table3_campaign(state, tune::Parallelism::batch); }
 BENCHMARK(BM_Table3Campaign_Batch)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 // The heave loop's robust cost over `size` linearised vehicles of the built-in ensemble (seed 1).

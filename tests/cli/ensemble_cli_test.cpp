@@ -20,17 +20,9 @@ namespace {
 using nlohmann::json;
 using testing::run_cli;
 
-std::string dir() {
-  const std::string d = ::testing::TempDir() + "microrov_ensemble_" + std::to_string(::getpid()) + "/";
-  std::filesystem::create_directories(d);
-  return d;
-}
+std::string dir() { return testing::scratch_dir("microrov_ensemble_"); }
 
-std::string write(const std::string& name, const std::string& text) {
-  const std::string path = dir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
+std::string write(const std::string& name, const std::string& text) { return testing::write_text(dir(), name, text); }
 
 const std::string gains = " --heave-pi 400,104 --yaw-pi 270,68";
 
@@ -103,12 +95,7 @@ TEST(EnsembleCli, BadInputsExit2NamingTheCause) {
       {"robust --worst 2" + gains, "--worst: an option of --ensemble N"},
       {"robust --ensemble 3 --plant p.json --controller k.json", "--ensemble: flies the built-in vehicle's loop"},
   };
-  for (const Case& c : cases) {
-    const auto r = run_cli(c.args);
-    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  }
+  for (const Case& c : cases) testing::expect_bad_input(c.args, c.message);
 }
 
 }  // namespace

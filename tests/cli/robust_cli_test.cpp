@@ -26,18 +26,10 @@ namespace {
 using nlohmann::json;
 using testing::run_cli;
 
-std::string dir() {
-  const std::string d = ::testing::TempDir() + "microrov_robust_" + std::to_string(::getpid()) + "/";
-  std::filesystem::create_directories(d);
-  return d;
-}
+std::string dir() { return testing::scratch_dir("microrov_robust_"); }
 
 // Writes text to name in the test's directory; returns the path.
-std::string write(const std::string& name, const std::string& text) {
-  const std::string path = dir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
+std::string write(const std::string& name, const std::string& text) { return testing::write_text(dir(), name, text); }
 
 // The spinning satellite of MATLAB's diskmargin documentation (a = 10), as a state space and as
 // its transfer matrix C (sI - A)^-1 B = [[s - 100, 10 s + 10], [-10 s - 10, s - 100]] / (s^2 + 100).

@@ -2,9 +2,12 @@
 #pragma once
 
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -33,6 +36,28 @@ inline CliResult run_cli(const std::string& args) {
   std::remove((base + ".out").c_str());
   std::remove((base + ".err").c_str());
   return r;
+}
+
+// A scratch directory of this test process, `prefix` + pid, created; with a trailing slash.
+inline std::string scratch_dir(const std::string& prefix) {
+  const std::string d = ::testing::TempDir() + prefix + std::to_string(::getpid()) + "/";
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+// Writes text to dir + name; returns the path.
+inline std::string write_text(const std::string& dir, const std::string& name, const std::string& text) {
+  const std::string path = dir + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Bad input: the command exits 2 with one line on stderr that contains `message`.
+inline void expect_bad_input(const std::string& args, const std::string& message) {
+  const CliResult r = run_cli(args);
+  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+  EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
 }  // namespace microrov::testing

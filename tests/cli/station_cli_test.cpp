@@ -271,12 +271,7 @@ TEST(StationCli, BadInputExitsTwoNamingTheCulprit) {
       {"station --fil --elf " + dir + "/none.elf --log " + dir, "none.elf: no such file"},
       {"station --sim --duration -1 --log " + dir, "--duration"},
   };
-  for (const Case& c : cases) {
-    const auto r = run_cli(c.args);
-    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  }
+  for (const Case& c : cases) microrov::testing::expect_bad_input(c.args, c.message);
 }
 
 }  // namespace
