@@ -116,7 +116,11 @@ Summary summarise(const std::vector<SampleOutcome>& outcomes, const vehicle::Unc
 
   std::vector<std::size_t> order(s.size);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return outcomes[a].score > outcomes[b].score; });
+  // Failed samples first (a never-settled step also scores inf), then by score.
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const SampleOutcome &oa = outcomes[a], &ob = outcomes[b];
+    return oa.completed() != ob.completed() ? !oa.completed() : oa.score > ob.score;
+  });
   for (std::size_t k = 0; k < std::min(worst_count, s.size); ++k) s.worst.push_back(outcomes[order[k]].index);
   return s;
 }

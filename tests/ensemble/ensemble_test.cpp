@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "microrov/vehicle/config.hpp"
 #include "microrov/vehicle/scenario.hpp"
@@ -146,6 +147,43 @@ TEST(Ensemble, AJustMetSpecIsFragile) {
   std::vector<SampleOutcome> loose = o;
   for (SampleOutcome& s : loose) s.heave_pass.settling_time = s.heave.settling_time_s <= e.heave.max_settling_time_s;
   EXPECT_GT(summarise(loose, u, values).pass[2].rate, 0.9);
+}
+
+}  // namespace
+}  // namespace microrov::ensemble
+
+namespace microrov::ensemble {
+namespace {
+
+// Vehicles too buoyant for the vertical thruster to hold at 1 m cannot be trimmed: each is a
+// failed sample with its reason, the ensemble goes on, and nothing in the summary is NaN.
+TEST(Ensemble, FailedSamplesAreCountedNotThrown) {
+  const vehicle::VehicleParams& p = vehicle::default_params();
+  const vehicle::Uncertainty u = vehicle::parse_uncertainty(
+      "[uncertainty.heave]\nnet_buoyancy_n = { range = [-0.2, 8.0] }\n", "buoyant.toml", p);
+  const vehicle::EnsembleDesign d = vehicle::design(u, 10, 1);
+  std::vector<std::vector<double>> values;
+  for (std::size_t i = 0; i < 10; ++i) values.push_back(vehicle::sample(p, u, d, i).values);
+  const std::vector<SampleOutcome> o = run_samples(p, u, d, 0, 10, Gains{});
+  std::size_t cannot_trim = 0;
+  for (std::size_t i = 0; i < o.size(); ++i) {
+    // The thruster holds about 2.8 N down at full command: above that the depth cannot be held.
+    const bool too_buoyant = values[i][0] > 2.8;
+    if (too_buoyant) {
+      EXPECT_EQ(o[i].failure, Failure::cannot_trim) << values[i][0];
+    }
+    cannot_trim += o[i].failure == Failure::cannot_trim;
+  }
+  EXPECT_GE(cannot_trim, 6u);  // the strata above 2.8 N of [-0.2, 8]
+  const Summary s = summarise(o, u, values);
+  EXPECT_EQ(s.failed, cannot_trim);
+  EXPECT_EQ(s.pass.back().passed, 0u);
+  for (const MetricSummary& m : s.metrics) {
+    EXPECT_FALSE(std::isnan(m.p5) || std::isnan(m.p50) || std::isnan(m.p95) || std::isnan(m.worst)) << m.metric;
+    EXPECT_EQ(m.worst, std::numeric_limits<double>::infinity()) << m.metric;
+  }
+  EXPECT_GT(s.drivers.front().rho_score, 0.5);  // buoyancy drives the failures
+  EXPECT_EQ(o[s.worst.front()].failure, Failure::cannot_trim);
 }
 
 }  // namespace

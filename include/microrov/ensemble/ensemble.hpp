@@ -44,7 +44,7 @@ struct Summary {
   std::vector<PassRate> pass;       // each spec, then "all"
   std::vector<MetricSummary> metrics;
   std::vector<Driver> drivers;      // by |rho_score|, largest first
-  std::vector<std::size_t> worst;   // indices of the highest scores, worst first
+  std::vector<std::size_t> worst;   // indices of the failed samples, then the highest scores, worst first
 };
 
 // The summary of a whole ensemble's outcomes (index order, as run_samples gives them); `values`
