@@ -1,14 +1,36 @@
 #include "microrov/fil/rig.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
 
 #include "microrov/vehicle/config.hpp"
 
 namespace microrov::fil {
 
+namespace {
+
+// The lock-step holds the vehicle for one physics step while the firmware runs: a step longer
+// than 1 ms would delay its thrust commands and sensor reads by up to that step (an ensemble's
+// sample is written at the fast step for `simulate`, not for the emulator).
+constexpr double max_lock_step_s = 0.001;
+
+vehicle::VehicleParams lock_step_params(const vehicle::VehicleParams& p) {
+  if (p.internal_step_s > max_lock_step_s * (1.0 + 1e-9)) {
+    char step[32];
+    std::snprintf(step, sizeof step, "%g", p.internal_step_s);
+    throw std::invalid_argument(std::string("fil: the vehicle's simulation.internal_step_s is ") + step +
+                                " s; the emulator runs in lock-step at most 0.001 s (set it to 0.001 or remove the key)");
+  }
+  return p;
+}
+
+}  // namespace
+
 Rig::Rig(const RigOptions& opt)
     : opt_(opt),
-      params_(opt.params ? *opt.params : vehicle::default_params()),
+      params_(lock_step_params(opt.params ? *opt.params : vehicle::default_params())),
       emu_(opt.elf, opt.eeprom),
       sim_(params_, opt.seed),
       outputs_(emu_, params_.vertical.max_command_units, params_.rear.max_command_units),

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "fil_test_support.hpp"
@@ -11,6 +13,7 @@
 #include "microrov/fil/mpu6050.hpp"
 #include "microrov/fil/ms5837.hpp"
 #include "microrov/fil/rig.hpp"
+#include "microrov/vehicle/config.hpp"
 #include "microrov/fil/thruster_outputs.hpp"
 #include "microrov/fil/uart_bridge.hpp"
 
@@ -200,6 +203,20 @@ TEST(Rig, LockStepAppliesTheDecodedCommandsToTheVehicle) {
   EXPECT_NEAR(rig.simulator().time(), 0.51, 1e-9);
   EXPECT_NEAR(rig.emulator().seconds(), 0.51, 1e-6);
   EXPECT_NEAR(rig.pressure_mbar(1.0), 1013.25 + 97.77, 0.01);
+}
+
+TEST(Rig, RefusesAPhysicsStepTooCoarseForTheLockStep) {
+  RigOptions o;
+  o.elf = probe("pwm");
+  vehicle::VehicleParams p = vehicle::default_params();
+  p.internal_step_s = 0.02;  // an ensemble sample's fast step
+  o.params = p;
+  try {
+    Rig rig(o);
+    ADD_FAILURE() << "a 20 ms lock-step was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("simulation.internal_step_s is 0.02"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
