@@ -30,7 +30,7 @@ struct TuneArgs {
   std::string algorithm = "mpa";
   unsigned agents = 50, iterations = 50, runs = 10;
   std::string bounds;
-  std::string cost = "itae";
+  std::string cost = "engineered";
   double horizon = 30.0;
   double dt = 0.01;
   std::uint64_t seed = 1;
@@ -149,6 +149,34 @@ nlohmann::json campaign_json(const tune::CampaignResult& r, bool with_convergenc
           {"stats", {{"mean", r.mean}, {"std", r.std}, {"worst", r.worst}}}};
 }
 
+// The engineered cost's definition and its terms at the best gains (linear model or vehicle).
+nlohmann::json engineered_json(const tune::StepExperiment& e, const tune::EngineeredTerms& t) {
+  const tune::EngineeredCost& c = e.engineered;
+  return {{"definition", "itae + noise_weight (kp noise_std / command_limit)^2 + effort_weight sum((u - u_final)/command_limit)^2 dt + "
+                         "spec_weight sum(max(0, (value - limit)/limit)^2 over Tp, Ts 2 %, %OS)"},
+          {"step", c.step},
+          {"command_limit", c.command_limit},
+          {"noise_std", c.noise_std},
+          {"weights", {{"noise", c.noise_weight}, {"effort", c.effort_weight}, {"specs", c.spec_weight}}},
+          {"specs", {{"tp_s", c.specs.max_peak_time_s}, {"ts_s", c.specs.max_settling_time_s}, {"os_pct", c.specs.max_overshoot_pct}}},
+          {"best_terms",
+           {{"itae", t.itae}, {"noise", t.noise}, {"effort", t.effort}, {"specs", t.specs}, {"total", t.total()},
+            {"tp_s", t.peak_time_s}, {"ts_s", t.settling_time_s}, {"os_pct", t.overshoot_pct},
+            {"peak_command", t.peak_command}, {"saturated", t.saturated}}}};
+}
+
+void print_engineered(const tune::StepExperiment& e, const tune::EngineeredTerms& t) {
+  const tune::EngineeredCost& c = e.engineered;
+  fmt::print("engineered cost: ITAE of a {:g} step through |u| <= {:g} + {:g} (kp {:g} / {:g})^2 noise + {:g} effort + {:g} spec "
+             "violations^2 (Tp <= {:g} s, Ts <= {:g} s, %OS <= {:g})\n",
+             c.step, c.command_limit, c.noise_weight, c.noise_std, c.command_limit, c.effort_weight, c.spec_weight,
+             c.specs.max_peak_time_s, c.specs.max_settling_time_s, c.specs.max_overshoot_pct);
+  fmt::print("best terms: itae {:.6g} + noise {:.6g} + effort {:.6g} + specs {:.6g}; Tp {:.3g} s, Ts {:.3g} s, %OS {:.3g}, "
+             "peak command {:.3g} of the limit{}\n",
+             t.itae, t.noise, t.effort, t.specs, t.peak_time_s, t.settling_time_s, t.overshoot_pct, t.peak_command,
+             t.saturated ? " (saturated)" : "");
+}
+
 void run(TuneArgs a) {
   if (a.robust_given) {
     if (a.robust < 1) throw InputError("--robust: the ensemble needs at least 1 sample (got " + std::to_string(a.robust) + ")");
@@ -194,7 +222,14 @@ void run(TuneArgs a) {
   } catch (const std::invalid_argument& ex) {
     throw InputError(std::string("--cost: ") + ex.what());
   }
+  if (e.cost == tune::Cost::engineered) {
+    // The vehicle's thrusters, sensors and Section 5 specs of the tuned axis (a user plant is
+    // held to the axis it is tuned for, --axis).
+    const vehicle::VehicleParams p = a.config.empty() ? vehicle::default_params() : vehicle::load_config(a.config);
+    e = tune::engineered_experiment(a.axis == "heave" ? vehicle::Axis::heave : vehicle::Axis::yaw, p, e);
+  }
   std::function<double(double, double)> cost;
+  std::function<tune::EngineeredTerms(double, double)> terms;  // the engineered cost's terms (not with --robust)
   std::optional<Robust> robust;
   if (a.evaluator != "linear" && a.evaluator != "nonlinear")
     throw InputError("--evaluator: '" + a.evaluator + "' is not one of linear, nonlinear");
@@ -207,14 +242,18 @@ void run(TuneArgs a) {
     s.parallelism = tune::Parallelism::batch;
     s.bfe = pagmo::bfe{tune::ClusterBfe{scaleout::cluster()}};
   } else if (a.evaluator == "linear") {
-    cost = tune::LinearEvaluator(*plant, e);
+    const tune::LinearEvaluator ev(*plant, e);
+    cost = ev;
+    if (e.cost == tune::Cost::engineered) terms = [ev](double kp, double ki) { return ev.engineered_terms(kp, ki); };
   } else {
     if (!a.model.model.empty() || !a.model.num.empty())
       throw InputError("--model: the nonlinear evaluator tunes the vehicle itself; drop --model and --num/--den");
     const vehicle::VehicleParams p = a.config.empty() ? vehicle::default_params() : vehicle::load_config(a.config);
     const bool heave = a.axis == "heave";
-    cost = tune::NonlinearEvaluator(p, heave ? vehicle::Axis::heave : vehicle::Axis::yaw, e, heave ? 0.5 : 0.5, 1.0,
-                                    heave ? vehicle::paper_yaw_mpa : vehicle::paper_heave_mpa);
+    const tune::NonlinearEvaluator ev(p, heave ? vehicle::Axis::heave : vehicle::Axis::yaw, e, heave ? 0.5 : 0.5, 1.0,
+                                      heave ? vehicle::paper_yaw_mpa : vehicle::paper_heave_mpa);
+    cost = ev;
+    if (e.cost == tune::Cost::engineered) terms = [ev](double kp, double ki) { return ev.engineered_terms(kp, ki); };
   }
   const std::string model = robust ? fmt::format("ensemble:{}", a.robust) : describe(a.model, a.axis);
   const bool root = !robust || scaleout::cluster().is_root();  // only rank 0 prints
@@ -238,6 +277,7 @@ void run(TuneArgs a) {
         j["algorithm"] = name;
         j["elapsed_s"] = seconds;
         if (robust) j["robust"] = robust_json(*robust, r.best);
+        if (terms) j["engineered"] = engineered_json(e, terms(r.best.kp, r.best.ki));
         rows.push_back(j);
       } else if (root) {
         fmt::print("{:<8} {:>10.3f} {:>10.3f} {:>12.6g} {:>12.6g} {:>10.3g} {:>12.6g} {:>8.2f}{}\n", name, r.best.kp, r.best.ki,
@@ -271,6 +311,7 @@ void run(TuneArgs a) {
                      {"horizon_s", a.horizon},  {"dt_s", a.dt},           {"seed", a.seed},
                      {"evaluator", a.evaluator}, {"budget_per_run", 2ull * a.agents * a.iterations}};
     if (robust) j["robust"] = robust_json(*robust, r.best);
+    if (terms) j["engineered"] = engineered_json(e, terms(r.best.kp, r.best.ki));
     j["elapsed_s"] = seconds;
     std::cout << j.dump(2) << "\n";
     return;
@@ -285,6 +326,7 @@ void run(TuneArgs a) {
              r.best_on_bound ? "  (on a bound of the search box)" : "");
   fmt::print("stats  mean {:.6g}, std {:.3g}, worst {:.6g}   ({:.2f} s)\n", r.mean, r.std, r.worst, seconds);
   if (robust) print_robust(*robust, r.best, a.cost);
+  if (terms) print_engineered(e, terms(r.best.kp, r.best.ki));
 }
 
 }  // namespace
@@ -302,7 +344,10 @@ void add_tune(CLI::App& app) {
   sub->add_option("--iterations", args->iterations, "MPA iterations T (every algorithm gets 2 N T evaluations)")->default_val(50);
   sub->add_option("--runs", args->runs, "Seeded runs (seeds S, S+1, ...)")->default_val(10);
   sub->add_option("--bounds", args->bounds, "LO,HI for both gains (default: Table 3's)");
-  sub->add_option("--cost", args->cost, "itae, iae, ise or itse")->default_val("itae");
+  sub->add_option("--cost", args->cost,
+                  "engineered (ITAE through the thrusters' limits + noise + effort + Section 5 specs; the default), "
+                  "or the paper's unconstrained itae, iae, ise or itse")
+      ->default_val("engineered");
   sub->add_option("--horizon", args->horizon, "Step-response horizon in seconds")->default_val(30.0);
   sub->add_option("--dt", args->dt, "Control period in seconds")->default_val(0.01);
   sub->add_option("--seed", args->seed, "Seed of the first run")->default_val(1);

@@ -88,6 +88,7 @@ double run_order(const double* a, const double* b, const double* c, double d, co
     case Cost::iae: return run_fixed<N, Cost::iae>(a, b, c, d, e, kp, ki, sink);
     case Cost::ise: return run_fixed<N, Cost::ise>(a, b, c, d, e, kp, ki, sink);
     case Cost::itse: return run_fixed<N, Cost::itse>(a, b, c, d, e, kp, ki, sink);
+    case Cost::engineered: return run_fixed<N, Cost::itae>(a, b, c, d, e, kp, ki, sink);
   }
   return divergence_cost(0.0, e.horizon_s);
 }
@@ -168,6 +169,7 @@ double linear_order(const double* a, const double* b, const double* c, const Ste
     case Cost::iae: return run_linear<N, Cost::iae>(a, b, c, e, kp, ki);
     case Cost::ise: return run_linear<N, Cost::ise>(a, b, c, e, kp, ki);
     case Cost::itse: return run_linear<N, Cost::itse>(a, b, c, e, kp, ki);
+    case Cost::engineered: return run_linear<N, Cost::itae>(a, b, c, e, kp, ki);
   }
   return divergence_cost(0.0, e.horizon_s);
 }
@@ -192,6 +194,12 @@ double LinearEvaluator::run(double kp, double ki, Sink&& sink) const {
 }
 
 double LinearEvaluator::operator()(double kp, double ki) const {
+  if (e_.cost == Cost::engineered) {
+    if (!std::isfinite(kp) || !std::isfinite(ki)) return divergence_cost(0.0, e_.horizon_s);
+    const EngineeredTerms r = engineered_terms(kp, ki);
+    const double c = r.total();
+    return std::isfinite(c) ? c : divergence_cost(e_.horizon_s, e_.horizon_s);
+  }
   if (std::isinf(e_.output_limit) && d_ == 0.0 && std::isfinite(kp) && std::isfinite(ki)) {
     const double *a = a_.data(), *b = b_.data(), *c = c_.data();
     switch (n_) {
@@ -207,6 +215,41 @@ double LinearEvaluator::operator()(double kp, double ki) const {
 
 double LinearEvaluator::saturating(double kp, double ki) const {
   return run(kp, ki, [](double, double, double) {});
+}
+
+EngineeredTerms LinearEvaluator::engineered_terms(double kp, double ki) const {
+  std::vector<double> t, y, u;
+  const std::size_t n = static_cast<std::size_t>(std::floor(e_.horizon_s / e_.dt + 1e-9)) + 1;
+  t.reserve(n);
+  y.reserve(n);
+  u.reserve(n);
+  StepExperiment itae = e_;
+  itae.cost = Cost::itae;
+  const double limit = e_.output_limit;
+  const auto sink = [&](double tt, double yy, double uu) {
+    t.push_back(tt);
+    y.push_back(yy);
+    u.push_back(std::isfinite(limit) ? uu / limit : 0.0);
+  };
+  double cost = 0.0;
+  const double *a = a_.data(), *b = b_.data(), *c = c_.data();
+  switch (n_) {
+    case 1: cost = run_order<1>(a, b, c, d_, itae, kp, ki, sink); break;
+    case 2: cost = run_order<2>(a, b, c, d_, itae, kp, ki, sink); break;
+    case 3: cost = run_order<3>(a, b, c, d_, itae, kp, ki, sink); break;
+    case 4: cost = run_order<4>(a, b, c, d_, itae, kp, ki, sink); break;
+    case 5: cost = run_order<5>(a, b, c, d_, itae, kp, ki, sink); break;
+    case 6: cost = run_order<6>(a, b, c, d_, itae, kp, ki, sink); break;
+    case 7: cost = run_order<7>(a, b, c, d_, itae, kp, ki, sink); break;
+    case 8: cost = run_order<8>(a, b, c, d_, itae, kp, ki, sink); break;
+    default: throw std::logic_error("LinearEvaluator: plant order above 8");
+  }
+  if (t.size() != n) {  // diverged: the divergence cost alone
+    EngineeredTerms r;
+    r.itae = cost;
+    return r;
+  }
+  return tune::engineered_terms(e_.engineered, kp, cost, t, y, u);
 }
 
 void LinearEvaluator::response(double kp, double ki, std::vector<double>& t, std::vector<double>& y, std::vector<double>& u) const {
@@ -232,7 +275,8 @@ NonlinearEvaluator::NonlinearEvaluator(const vehicle::VehicleParams& p, vehicle:
   vehicle::validate(p_, "NonlinearEvaluator");
 }
 
-double NonlinearEvaluator::operator()(double kp, double ki) const {
+template <class Sink>
+double NonlinearEvaluator::run(double kp, double ki, Sink&& sink) const {
   if (!std::isfinite(kp) || !std::isfinite(ki)) return divergence_cost(0.0, e_.horizon_s);
   vehicle::Simulator sim(p_, 1);
   const bool heave_axis = axis_ == vehicle::Axis::heave;
@@ -243,10 +287,12 @@ double NonlinearEvaluator::operator()(double kp, double ki) const {
   hl.output_limit = p_.vertical.max_command_units;
   yl.output_limit = p_.rear.max_command_units;
   control::Pi<double> heave(pi_config(hg.kp, hg.ki, hl)), yaw(pi_config(yg.kp, yg.ki, yl));
+  const double u_hold = heave_axis ? hold.vertical : (hold.left - hold.right) / 2.0;
   heave.reset(hold.vertical);
   yaw.reset((hold.left - hold.right) / 2.0);
   const double z_sp = depth_ + (heave_axis ? step_ : 0.0);
   const double psi_sp = heave_axis ? 0.0 : step_;
+  const Cost integral = e_.cost == Cost::engineered ? Cost::itae : e_.cost;
   const auto steps = static_cast<long>(std::floor(e_.horizon_s / e_.dt + 1e-9));
   double cost = 0.0;
   for (long k = 0; k <= steps; ++k) {
@@ -256,10 +302,52 @@ double NonlinearEvaluator::operator()(double kp, double ki) const {
     if (!(std::abs(err) < divergence_bound)) return divergence_cost(t, e_.horizon_s);
     const double uh = heave.update(z_sp, m.depth_m), uy = yaw.update(psi_sp, m.yaw_rad);
     sim.set_commands(vehicle::mix(uh, uy));
-    cost += integrand(e_.cost, t, err) * e_.dt;
+    sink(t, 1.0 - err, (heave_axis ? uh : uy) - u_hold);
+    cost += integrand(integral, t, err) * e_.dt;
     if (k < steps) sim.advance(e_.dt);
   }
   return std::isfinite(cost) ? cost : divergence_cost(e_.horizon_s, e_.horizon_s);
+}
+
+double NonlinearEvaluator::operator()(double kp, double ki) const {
+  if (e_.cost == Cost::engineered) {
+    if (!std::isfinite(kp) || !std::isfinite(ki)) return divergence_cost(0.0, e_.horizon_s);
+    const double c = engineered_terms(kp, ki).total();
+    return std::isfinite(c) ? c : divergence_cost(e_.horizon_s, e_.horizon_s);
+  }
+  return run(kp, ki, [](double, double, double) {});
+}
+
+EngineeredTerms NonlinearEvaluator::engineered_terms(double kp, double ki) const {
+  std::vector<double> t, y, u;
+  const std::size_t n = static_cast<std::size_t>(std::floor(e_.horizon_s / e_.dt + 1e-9)) + 1;
+  const double limit = axis_ == vehicle::Axis::heave ? p_.vertical.max_command_units : p_.rear.max_command_units;
+  const double cost = run(kp, ki, [&](double tt, double yy, double uu) {
+    t.push_back(tt);
+    y.push_back(yy);
+    u.push_back(uu / limit);
+  });
+  if (t.size() != n) {
+    EngineeredTerms r;
+    r.itae = cost;
+    return r;
+  }
+  EngineeredCost c = e_.engineered;
+  c.step = step_;
+  c.command_limit = limit;
+  return tune::engineered_terms(c, kp, cost, t, y, u);
+}
+
+StepExperiment engineered_experiment(vehicle::Axis axis, const vehicle::VehicleParams& p, StepExperiment e) {
+  const bool heave = axis == vehicle::Axis::heave;
+  e.cost = Cost::engineered;
+  EngineeredCost& c = e.engineered;
+  c.step = 0.5;
+  c.command_limit = heave ? p.vertical.max_command_units : p.rear.max_command_units;
+  c.noise_std = heave ? p.depth_sensor.noise_std_m : p.gyro.noise_std_rad_s / p.gyro.rate_hz;
+  c.specs = heave ? control::heave_specs : control::yaw_specs;
+  e.output_limit = c.command_limit / c.step;
+  return e;
 }
 
 }  // namespace microrov::tune

@@ -17,7 +17,14 @@ struct StepExperiment {
   double dt = 0.01;  // control period (100 Hz)
   Cost cost = Cost::itae;
   double output_limit = std::numeric_limits<double>::infinity();  // |u| limit (saturation)
+  EngineeredCost engineered;  // the settings of Cost::engineered (the other costs ignore them)
 };
+
+// The engineered cost's experiment for one axis of a vehicle: the step flown (0.5 m or 0.5 rad),
+// the thruster's range (heave: the vertical thruster's, yaw: the rear pair's differential) as the
+// output limit per unit step (command_limit / step), the sensor noise (depth sensor; heading
+// integrated from the gyro: its noise over one gyro sample) and the axis's Section 5 specs.
+StepExperiment engineered_experiment(vehicle::Axis axis, const vehicle::VehicleParams& p, StepExperiment base = {});
 
 // The plant (continuous, proper) discretised exactly with a zero-order hold at the control period,
 // in closed loop with the digital PI: the fast path (a few microseconds per evaluation).
@@ -31,6 +38,9 @@ class LinearEvaluator {
   // The closed-loop unit-step response (t, y) and the controller output u.
   void response(double kp, double ki, std::vector<double>& t, std::vector<double>& y, std::vector<double>& u) const;
   const StepExperiment& experiment() const { return e_; }
+  // The engineered cost's terms at (kp, ki) (whatever the experiment's cost; the settings are
+  // e.engineered and the output limit).
+  EngineeredTerms engineered_terms(double kp, double ki) const;
 
  private:
   template <class Sink>
@@ -55,9 +65,13 @@ class NonlinearEvaluator {
                      double depth_m = 1.0, vehicle::PiGains other_loop = {0.0, 0.0},
                      Integration integration = Integration::fast_step);
   double operator()(double kp, double ki) const;
+  // The engineered cost's terms at (kp, ki), normalised by the step and the axis's command limit.
+  EngineeredTerms engineered_terms(double kp, double ki) const;
   double internal_step_s() const { return p_.internal_step_s; }
 
  private:
+  template <class Sink>
+  double run(double kp, double ki, Sink&& sink) const;
   vehicle::VehicleParams p_;
   vehicle::Axis axis_;
   StepExperiment e_;
