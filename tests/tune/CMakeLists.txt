@@ -1,4 +1,4 @@
-add_executable(tune_tests bfe_test.cpp campaign_test.cpp evaluator_test.cpp mpa_test.cpp robust_cost_test.cpp)
+add_executable(tune_tests bfe_test.cpp campaign_test.cpp engineered_cost_test.cpp evaluator_test.cpp mpa_test.cpp robust_cost_test.cpp)
 target_link_libraries(tune_tests PRIVATE microrov::tune GTest::gtest_main)
 microrov_warnings(tune_tests)
 microrov_test_headers(tune_tests <Eigen/Dense> <pagmo/algorithm.hpp>)
