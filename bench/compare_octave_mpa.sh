@@ -12,8 +12,8 @@ runs="${MPA_RUNS:-2}"
 
 calc() { awk "BEGIN { print $1 }"; }
 start=$(date +%s.%N)
-h=$("$cli" tune --axis heave --runs 10 --json)
-y=$("$cli" tune --axis yaw --runs 10 --json)
+h=$("$cli" tune --axis heave --cost itae --runs 10 --json)
+y=$("$cli" tune --axis yaw --cost itae --runs 10 --json)
 ours=$(calc "$(date +%s.%N) - $start")
 oct=$(MPA_RUNS="$runs" octave-cli -q bench/octave/mpa_campaign.m 2>/dev/null)
 oct_s=$(awk -F, '$1 == "seconds" { print $2 }' <<<"$oct")
