@@ -119,6 +119,29 @@ tune::CampaignResult campaign(const lti::TransferFunction& plant, const std::str
   return tune::run_campaign(tune::LinearEvaluator(plant, e), cs);
 }
 
+// The engineered design beside Table 3: MPA at the same budget, at most 2 runs (the cost steps
+// control::Pi through the thruster's limit, a few times slower than the linear ITAE), in [1, 2000]
+// so that the vehicle, not the box, chooses the gains.
+constexpr double engineered_lo = 1.0, engineered_hi = 2000.0;
+
+void engineered_campaign(AxisDesign& d, const ReproduceSettings& s) {
+  tune::StepExperiment e;
+  e.horizon_s = s.horizon_s;
+  e.dt = 0.01;
+  e = tune::engineered_experiment(d.axis == "heave" ? vehicle::Axis::heave : vehicle::Axis::yaw, vehicle::default_params(), e);
+  tune::CampaignSettings cs;
+  cs.algorithm = "mpa";
+  cs.agents = s.agents;
+  cs.iterations = s.iterations;
+  cs.runs = std::min(s.runs, 2u);  // one per core
+  cs.seed = s.seed;
+  cs.lo = engineered_lo;
+  cs.hi = engineered_hi;
+  const tune::LinearEvaluator ev(d.plant, e);
+  d.engineered = tune::run_campaign(std::cref(ev), cs);
+  d.engineered_terms = ev.engineered_terms(d.engineered->best.kp, d.engineered->best.ki);
+}
+
 LoopRow loop(const std::string& controller, const lti::TransferFunction& plant, double kp, double ki) {
   return {controller, kp, ki, lti::analyze_loop(plant, lti::pid(kp, ki))};
 }
@@ -137,6 +160,7 @@ AxisDesign design(const std::string& axis, const lti::TransferFunction& plant, b
   if (with_peers)
     for (const std::string& name : tune::algorithm_names())
       if (name != "mpa") d.campaigns.push_back(campaign(plant, axis, name, s));
+  engineered_campaign(d, s);
   d.loops.push_back(loop("MPRL", plant, d.mprl.choice.kp, d.mprl.choice.ki));
   d.loops.push_back(loop("MPA", plant, d.campaigns.front().best.kp, d.campaigns.front().best.ki));
   if (paper) {

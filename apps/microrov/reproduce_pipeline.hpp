@@ -17,6 +17,7 @@
 #include "microrov/lti/robustness.hpp"
 #include "microrov/sysid/estimate.hpp"
 #include "microrov/tune/campaign.hpp"
+#include "microrov/tune/cost.hpp"
 #include "microrov/tune/mprl.hpp"
 #include "microrov/vehicle/paper_models.hpp"
 #include "microrov/vehicle/record.hpp"
@@ -63,6 +64,10 @@ struct AxisDesign {
   tune::MprlResult mprl;
   std::vector<tune::CampaignResult> campaigns;  // MPA first, then the peers
   std::vector<LoopRow> loops;                   // MPRL, MPA (and the paper's gains in paper mode)
+  // Beside Table 3: MPA on the engineered cost (docs/tuning.md) in wide bounds, and its terms at
+  // the best gains. Table 3's rows above stay the paper's ITAE.
+  std::optional<tune::CampaignResult> engineered;
+  tune::EngineeredTerms engineered_terms;
 };
 
 struct ModeResults {

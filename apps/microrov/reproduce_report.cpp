@@ -1012,6 +1012,21 @@ void write_report(const Results& r, const nlohmann::json& j) {
           t.rows.push_back({d->axis, c.settings.algorithm, fixed(c.best.kp, 1), fixed(c.best.ki, 1), num(c.best.cost, 6),
                             num(c.mean, 6), num(c.std, 2), num(c.worst, 6), c.best_on_bound ? "yes" : "no"});
       doc.table(t);
+      Table en;
+      en.caption = "Beside Table 3, the engineered design on the " + m.mode +
+                   " models: MPA on the engineered cost (ITAE of a 0.5 m / 0.5 rad step through the thrusters' limits + "
+                   "noise + effort + Section 5 specs, docs/tuning.md), the same budget, bounds [1, 2000]";
+      en.header = {"axis", "runs", "kp", "ki", "cost", "ITAE term", "Tp (s)", "Ts (s)", "%OS", "on bound"};
+      en.align = "lrrrrrrrrc";
+      for (const AxisDesign* d : {&m.heave, &m.yaw}) {
+        if (!d->engineered) continue;
+        const tune::CampaignResult& c = *d->engineered;
+        const tune::EngineeredTerms& et = d->engineered_terms;
+        en.rows.push_back({d->axis, std::to_string(c.runs.size()), fixed(c.best.kp, 1), fixed(c.best.ki, 1), num(c.best.cost, 6),
+                           num(et.itae, 6), fixed(et.peak_time_s, 2), fixed(et.settling_time_s, 2), fixed(et.overshoot_pct, 1),
+                           c.best_on_bound ? "yes" : "no"});
+      }
+      if (!en.rows.empty()) doc.table(en);
     }
     figure(doc, "fig15_mprl_heave");
     figure(doc, "fig16_mprl_yaw");

@@ -87,6 +87,20 @@ json specs_json(const control::AxisSpecs& s) {
           {"min_phase_margin_deg_one_axis", control::min_phase_margin_deg}};
 }
 
+// The engineered design beside Table 3 (docs/tuning.md): its campaign, weights and terms.
+json engineered_json(const AxisDesign& d) {
+  if (!d.engineered) return nullptr;
+  const tune::EngineeredTerms& t = d.engineered_terms;
+  json j = campaign_json(*d.engineered);
+  j["cost"] = "engineered";
+  j["terms"] = {{"itae", t.itae},         {"noise", t.noise},           {"effort", t.effort},
+                {"specs", t.specs},       {"tp_s", t.peak_time_s},      {"ts_s", t.settling_time_s},
+                {"os_pct", t.overshoot_pct}, {"peak_command", t.peak_command}, {"saturated", t.saturated}};
+  const tune::EngineeredCost w;
+  j["weights"] = {{"noise", w.noise_weight}, {"effort", w.effort_weight}, {"specs", w.spec_weight}};
+  return j;
+}
+
 json axis_json(const AxisDesign& d) {
   const control::AxisSpecs& specs = d.axis == "heave" ? control::heave_specs : control::yaw_specs;
   json loops = json::array();
@@ -102,6 +116,7 @@ json axis_json(const AxisDesign& d) {
             {"feasible", d.mprl.feasible},
             {"choice", {{"kp", g.kp}, {"ki", g.ki}, {"slack", g.slack}}}}},
           {"campaigns", camps},
+          {"engineered", engineered_json(d)},
           {"loops", loops}};
 }
 

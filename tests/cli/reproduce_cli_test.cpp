@@ -212,6 +212,15 @@ TEST(ReproduceCli, PaperModeAndBadInput) {
   EXPECT_FALSE(j["design"].contains("identified"));
   EXPECT_TRUE(j["identification"].empty());
   EXPECT_EQ(j["design"]["paper"]["heave"]["campaigns"].size(), 1u);
+  // The engineered design beside Table 3's ITAE: its own campaign, weights and terms.
+  for (const char* axis : {"heave", "yaw"}) {
+    const json& e = j["design"]["paper"][axis]["engineered"];
+    EXPECT_EQ(e["cost"], "engineered") << axis;
+    EXPECT_EQ(e["runs"].size(), 2u) << axis;
+    EXPECT_EQ(e["bounds"][1], 2000.0) << axis;
+    EXPECT_TRUE(e["terms"].contains("specs")) << axis;
+    EXPECT_TRUE(e["weights"].contains("noise")) << axis;
+  }
   EXPECT_EQ(j["robustness"]["rows"].size(), 5u);  // MPRL, MPA, MPA + feed-forward and the paper's two
   fs::remove_all(dir);
   const auto bad = run_cli("reproduce --models pool --out " + dir);
