@@ -33,7 +33,7 @@ class LinearEvaluator {
   LinearEvaluator(const lti::TransferFunction& plant, const StepExperiment& e);
   double operator()(double kp, double ki) const;
   // The same cost through control::Pi step by step (the path taken with an output limit); equal
-  // to operator() to rounding when nothing saturates.
+  // to operator() to rounding when nothing saturates. With Cost::engineered: its ITAE term.
   double saturating(double kp, double ki) const;
   // The closed-loop unit-step response (t, y) and the controller output u.
   void response(double kp, double ki, std::vector<double>& t, std::vector<double>& y, std::vector<double>& u) const;
