@@ -27,7 +27,10 @@ namespace {
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-constexpr std::size_t robust_tuning_size = 16;  // vehicles the robust MPA tunes over
+// The robust MPA's campaign: 8 vehicles x 1800 evaluations of the engineered cost (60 us each),
+// about a second on two cores.
+constexpr std::size_t robust_tuning_size = 8;
+constexpr unsigned robust_agents = 30, robust_iterations = 30;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -376,35 +379,41 @@ Results run_pipeline(const ReproduceSettings& s, const Progress& progress) {
   u.seed = s.seed;
   const vehicle::EnsembleDesign d = vehicle::design(u.uncertainty, s.ensemble, u.seed);
   for (std::size_t i = 0; i < s.ensemble; ++i) u.values.push_back(vehicle::sample(vehicle::default_params(), u.uncertainty, d, i).values);
-  // Robust MPA: the same MPA minimising the CVaR of the ITAE over the linearisations of other
-  // vehicles of the same uncertainty (another seed, so that it is judged on vehicles it never saw).
+  // Robust MPA: MPA minimising the CVaR of the engineered cost over the linearisations of other
+  // vehicles of the same uncertainty (another seed, so that it is judged on vehicles it never saw),
+  // in the engineered design's box.
   const tune::Aggregate how{tune::Aggregate::Kind::cvar, 0.9};
   const tune::Ensemble tuning = tune::make_ensemble(vehicle::default_params(), u.uncertainty, robust_tuning_size, s.seed + 1);
-  auto robust_mpa = [&](vehicle::Axis axis, double lo, double hi) {
+  auto robust_mpa = [&](vehicle::Axis axis) {
     tune::CampaignSettings cs;
-    cs.agents = s.agents;
-    cs.iterations = s.iterations;
+    cs.agents = robust_agents;
+    cs.iterations = robust_iterations;
     cs.runs = 1;
     cs.seed = s.seed;
     cs.parallelism = tune::Parallelism::batch;  // one run, its populations over the cores
-    cs.lo = lo;
-    cs.hi = hi;
+    cs.lo = engineered_lo;
+    cs.hi = engineered_hi;
     tune::StepExperiment e;
     e.horizon_s = s.horizon_s;
+    e = tune::engineered_experiment(axis, vehicle::default_params(), e);
     const tune::RobustCost cost(tune::linear_plants(tuning.vehicles(), axis, e), how);
     const tune::CampaignResult c = tune::run_campaign(cost, cs);
     return vehicle::PiGains{c.best.kp, c.best.ki};
   };
-  const vehicle::PiGains h_rob = robust_mpa(vehicle::Axis::heave, 20.0, 400.0), y_rob = robust_mpa(vehicle::Axis::yaw, 50.0, 300.0);
+  const vehicle::PiGains h_rob = robust_mpa(vehicle::Axis::heave), y_rob = robust_mpa(vehicle::Axis::yaw);
   u.robust_tuning = fmt::format(
-      "Robust MPA is MPA ({} agents, {} iterations, one run, Table 3's bounds) minimising the {} of the ITAE over the "
-      "linearisations at 1 m of {} other vehicles of the same uncertainty (ensemble seed {}): heave kp {:.1f}, ki {:.1f}; "
-      "yaw kp {:.1f}, ki {:.1f}.",
-      s.agents, s.iterations, tune::to_string(how), robust_tuning_size, s.seed + 1, h_rob.kp, h_rob.ki, y_rob.kp, y_rob.ki);
-  const std::vector<std::pair<std::string, ensemble::Gains>> controllers{{"MPRL", {h_mprl, y_mprl, 0.0}},
-                                                                         {"MPA", {h_mpa, y_mpa, 0.0}},
-                                                                         {"MPA + feed-forward", {h_mpa, y_mpa, r.feed_forward}},
-                                                                         {"robust MPA", {h_rob, y_rob, 0.0}}};
+      "Engineered MPA is section 3's engineered design (the ITAE through the thrusters' limits, with noise, effort and "
+      "Section 5 penalties, on the nominal model). Robust MPA is MPA ({} agents, {} iterations, one run, bounds [{:g}, {:g}]) "
+      "minimising the {} of that cost over the linearisations at 1 m of {} other vehicles of the same uncertainty (ensemble "
+      "seed {}): heave kp {:.1f}, ki {:.1f}; yaw kp {:.1f}, ki {:.1f}.",
+      robust_agents, robust_iterations, engineered_lo, engineered_hi, tune::to_string(how), robust_tuning_size, s.seed + 1, h_rob.kp, h_rob.ki,
+      y_rob.kp, y_rob.ki);
+  std::vector<std::pair<std::string, ensemble::Gains>> controllers{
+      {"MPRL", {h_mprl, y_mprl, 0.0}}, {"MPA", {h_mpa, y_mpa, 0.0}}, {"MPA + feed-forward", {h_mpa, y_mpa, r.feed_forward}}};
+  if (pm.heave.engineered && pm.yaw.engineered)
+    controllers.push_back({"engineered MPA",
+                           {{pm.heave.engineered->best.kp, pm.heave.engineered->best.ki}, {pm.yaw.engineered->best.kp, pm.yaw.engineered->best.ki}, 0.0}});
+  controllers.push_back({"robust MPA", {h_rob, y_rob, 0.0}});
   for (const auto& [label, g] : controllers) {
     EnsembleRun run;
     run.label = label;

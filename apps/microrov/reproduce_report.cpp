@@ -792,13 +792,23 @@ std::string uncertain_paragraph(const UncertainVehicles& u) {
   for (const ensemble::PassRate& p : paper_mpa.summary.pass)
     if (p.spec != "all" && p.rate < weakest->rate) weakest = &p;
   std::string robust;
-  for (const EnsembleRun& run : u.runs)
-    if (run.label == "robust MPA")
-      robust = fmt::format(
-          " Tuning for the ensemble moves the all-spec pass rate from {} (MPA) to {} (robust MPA): the robust cost is still "
-          "the ITAE, which rewards a small integrated error, not Section 5's settling band, so an ensemble buys the specs only "
-          "as far as the ITAE stands in for them.",
-          rate_text(paper_mpa.summary.pass.back()), rate_text(run.summary.pass.back()));
+  const EnsembleRun* engineered = nullptr;
+  const EnsembleRun* robust_run = nullptr;
+  for (const EnsembleRun& run : u.runs) {
+    if (run.label == "engineered MPA") engineered = &run;
+    if (run.label == "robust MPA") robust_run = &run;
+  }
+  if (engineered && robust_run) {
+    const ensemble::PassRate* weakest_robust = &robust_run->summary.pass.front();
+    for (const ensemble::PassRate& p : robust_run->summary.pass)
+      if (p.spec != "all" && p.rate < weakest_robust->rate) weakest_robust = &p;
+    robust = fmt::format(
+        " The all-spec pass rate is {} with the paper's ITAE (MPA), {} when the cost carries the thrusters' limits, noise "
+        "and the specs (engineered MPA, tuned on the nominal model) and {} when that cost is tuned for the worst tenth of "
+        "other vehicles' linearisations (robust MPA), whose weakest spec is {} ({}).",
+        rate_text(paper_mpa.summary.pass.back()), rate_text(engineered->summary.pass.back()), rate_text(robust_run->summary.pass.back()),
+        weakest_robust->spec, rate_text(*weakest_robust));
+  }
   return fmt::format(
       "{}. The paper tuned each loop on one linear model; on the vehicles a builder really has the MPA gains most often miss "
       "{} ({}), and what moves the misses most is {} (rho {:.2f}). The best pass rate here is {}'s.{}",

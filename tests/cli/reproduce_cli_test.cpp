@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -17,7 +18,7 @@ using microrov::testing::slurp;
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-const char* kReduced = " --runs 2 --agents 10 --iterations 5 --mprl-steps 16 --quiet";
+const char* kReduced = " --runs 2 --agents 10 --iterations 5 --mprl-steps 16 --ensemble 24 --quiet";
 
 struct Run {
   std::string dir;
@@ -101,6 +102,33 @@ TEST(ReproduceCli, VerificationAndFeedForwardAreReported) {
   EXPECT_GT(ff["yaw_peak_rad"]["reduction_pct"].get<double>(), 20.0);
   EXPECT_GT(ff["yaw_rms_rad"]["reduction_pct"].get<double>(), 20.0);
   EXPECT_EQ(reduced_run().summary["feed_forward"], ff);
+}
+
+// Section 8: every controller on the same ensemble, pass rates with intervals, and the
+// feed-forward's effect on the heading error holding across the vehicles.
+TEST(ReproduceCli, UncertainVehiclesAreReportedForEveryController) {
+  const json& u = reduced_run().results["uncertain_vehicles"];
+  EXPECT_EQ(u["size"], 24);
+  EXPECT_EQ(u["seed"], 1);
+  EXPECT_GE(u["parameters"].size(), 25u);
+  std::vector<std::string> labels;
+  std::map<std::string, double> heading_p50;
+  for (const json& run : u["runs"]) {
+    labels.push_back(run["controller"]);
+    ASSERT_EQ(run["pass_rates"].size(), 7u);
+    for (const json& p : run["pass_rates"]) {
+      EXPECT_EQ(p["total"], 24);
+      EXPECT_LE(p["interval"][0].get<double>(), p["rate"].get<double>());
+      EXPECT_GE(p["interval"][1].get<double>(), p["rate"].get<double>());
+    }
+    for (const json& m : run["metrics"])
+      if (m["metric"] == "scenario1.yaw_peak_rad") heading_p50[run["controller"]] = m["p50"].get<double>();
+  }
+  EXPECT_EQ(labels, (std::vector<std::string>{"MPRL", "MPA", "MPA + feed-forward", "engineered MPA", "robust MPA"}));
+  EXPECT_LT(heading_p50["MPA + feed-forward"], 0.8 * heading_p50["MPA"]);
+  const std::string md = slurp(reduced_run().dir + "/report.md");
+  EXPECT_NE(md.find("## 8. Uncertain vehicles"), std::string::npos);
+  EXPECT_NE(md.find("fig_uncertain_steps"), std::string::npos);
 }
 
 TEST(ReproduceCli, FilesArePresentAndTheHtmlShowsEveryFigure) {
