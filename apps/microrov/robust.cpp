@@ -267,7 +267,6 @@ void run(const RobustArgs& a) {
   if (ensemble) {
     if (!a.plant.empty() || !a.controller.empty())
       throw InputError("--ensemble: flies the built-in vehicle's loop; not with --plant/--controller");
-    if (a.ensemble.size == 0) throw InputError("--ensemble: at least 1 vehicle");
     const VehicleGains g = resolve_gains(a);
     EnsembleArgs e = a.ensemble;
     e.json = a.json;
@@ -324,7 +323,8 @@ void add_robust(CLI::App& app) {
   sub->add_flag("--json", args->json, "Print one JSON object");
   EnsembleArgs& e = args->ensemble;
   const std::vector<CLI::Option*> ensemble{
-      sub->add_option("--ensemble", e.size, "Fly the gains on N uncertain vehicles (nonlinear, Scenarios I and II, steps)"),
+      sub->add_option("--ensemble", e.size, "Fly the gains on N uncertain vehicles (nonlinear, Scenarios I and II, steps)")
+          ->check(CLI::Validator([](const std::string& v) { return v.rfind('-', 0) == 0 ? std::string("at least 1 vehicle") : std::string(); }, "N")),
       sub->add_option("--config", e.config, "Ensemble: the nominal vehicle TOML (default: the built-in MicroROV)"),
       sub->add_option("--uncertainty", e.uncertainty,
                       "Ensemble: a TOML with an [uncertainty] table (default: --config's own, else the built-in)"),

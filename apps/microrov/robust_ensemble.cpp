@@ -22,6 +22,8 @@ namespace {
 
 using nlohmann::json;
 
+constexpr std::size_t max_ensemble = 1000000;
+
 struct Setup {
   vehicle::VehicleParams nominal;
   std::string vehicle_source;
@@ -30,6 +32,10 @@ struct Setup {
 
 Setup resolve(const EnsembleArgs& a) {
   if (a.size == 0) throw InputError("--ensemble: at least 1 vehicle");
+  // A million vehicles is about an hour on one 2-core machine and its outcomes 200 MB on rank 0;
+  // a larger campaign is several runs with other --ensemble-seed values.
+  if (a.size > max_ensemble)
+    throw InputError(fmt::format("--ensemble: {} vehicles; at most {} in one run (split it over --ensemble-seed values)", a.size, max_ensemble));
   Setup s;
   s.nominal = a.config.empty() ? vehicle::default_params() : vehicle::load_config(a.config);
   s.vehicle_source = a.config.empty() ? "<built-in microrov.toml>" : a.config;

@@ -180,6 +180,8 @@ void print_engineered(const tune::StepExperiment& e, const tune::EngineeredTerms
 void run(TuneArgs a) {
   if (a.robust_given) {
     if (a.robust < 1) throw InputError("--robust: the ensemble needs at least 1 sample (got " + std::to_string(a.robust) + ")");
+    // Every candidate is evaluated on every vehicle: 10^4 vehicles is already days at the default budget.
+    if (a.robust > 10000) throw InputError("--robust: " + std::to_string(a.robust) + " vehicles; at most 10000");
     if (!a.model.model.empty() || a.model.num_given || a.model.den_given || !a.model.num.empty() || !a.model.den.empty())
       throw InputError("--robust: the plants are the sampled vehicles (nominal from --config or the built-in); drop --model and --num/--den");
   } else {

@@ -86,6 +86,9 @@ TEST(EnsembleCli, BadInputsExit2NamingTheCause) {
   const std::string none = write("none.toml", "[rigid_body]\nmass_kg = 1.7\n");
   const std::vector<Case> cases{
       {"robust --ensemble 0" + gains, "--ensemble: at least 1 vehicle"},
+      {"robust --ensemble -5" + gains, "--ensemble: at least 1 vehicle"},
+      {"robust --ensemble 1000000000000" + gains, "--ensemble: 1000000000000 vehicles; at most 1000000"},
+      {"tune --robust 99999999", "--robust: 99999999 vehicles; at most 10000"},
       {"robust --ensemble 3 --uncertainty " + unknown + gains, unknown + ":2: key 'uncertainty.rigid_body.mas_kg' names no vehicle parameter"},
       {"robust --ensemble 3 --uncertainty " + negative + gains, negative + ":2: key 'uncertainty.rigid_body.mass_kg'"},
       {"robust --ensemble 3 --uncertainty " + not_a_number + gains, "must be finite"},
