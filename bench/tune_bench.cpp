@@ -99,30 +99,21 @@ void BM_RobustCostEvaluation32(benchmark::State& state) {
 BENCHMARK(BM_RobustCostEvaluation32)->Unit(benchmark::kMicrosecond);
 
 // The robust campaign of the issue: MPA, 50 agents x 50 iterations, ensemble of 32, linear
-// evaluator, CVaR at 0.9, one run; its populations evaluated in parallel batches (target 10 s on
-// a 2-core machine).
-void BM_RobustCampaign_1Run(benchmark::State& state) {
+// evaluator, CVaR at 0.9; the runs in parallel (each evaluating serially, batch:0) against the
+// runs in turn (each population a parallel batch, batch:1), the choice docs/robust-tuning.md
+// explains. Target for one run: 10 s on a 2-core machine.
+void robust_campaign(benchmark::State& state, unsigned runs) {
   const tune::RobustCost cost = heave_ensemble(32, {tune::Aggregate::Kind::cvar, 0.9});
   tune::CampaignSettings s;
-  s.runs = 1;
+  s.runs = runs;
   s.lo = 20;
   s.hi = 400;
   s.parallelism = state.range(0) ? tune::Parallelism::batch : tune::Parallelism::runs;
   for (auto _ : state) benchmark::DoNotOptimize(tune::run_campaign(cost, s));
 }
+void BM_RobustCampaign_1Run(benchmark::State& state) { robust_campaign(state, 1); }
 BENCHMARK(BM_RobustCampaign_1Run)->ArgName("batch")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-
-// The same with 4 runs: the runs in parallel (each evaluating serially) against the runs in turn
-// (each population a parallel batch), the choice docs/robust-tuning.md explains.
-void BM_RobustCampaign_4Runs(benchmark::State& state) {
-  const tune::RobustCost cost = heave_ensemble(32, {tune::Aggregate::Kind::cvar, 0.9});
-  tune::CampaignSettings s;
-  s.runs = 4;
-  s.lo = 20;
-  s.hi = 400;
-  s.parallelism = state.range(0) ? tune::Parallelism::batch : tune::Parallelism::runs;
-  for (auto _ : state) benchmark::DoNotOptimize(tune::run_campaign(cost, s));
-}
+void BM_RobustCampaign_4Runs(benchmark::State& state) { robust_campaign(state, 4); }
 BENCHMARK(BM_RobustCampaign_4Runs)->ArgName("batch")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace

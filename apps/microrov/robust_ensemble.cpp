@@ -39,14 +39,14 @@ Setup resolve(const EnsembleArgs& a) {
   Setup s;
   s.nominal = a.config.empty() ? vehicle::default_params() : vehicle::load_config(a.config);
   s.vehicle_source = a.config.empty() ? "<built-in microrov.toml>" : a.config;
+  // The distributions: --uncertainty's, else the vehicle file's own table, else the built-in one.
   if (!a.uncertainty.empty()) {
     s.uncertainty = vehicle::load_uncertainty(a.uncertainty, s.nominal);
     if (!s.uncertainty.declared) throw InputError(a.uncertainty + ": has no [uncertainty] table (docs/uncertainty.md)");
-  } else if (!a.config.empty() && (s.uncertainty = vehicle::load_uncertainty(a.config, s.nominal)).declared) {
-    // the vehicle file's own distributions
-  } else {
-    s.uncertainty = vehicle::default_uncertainty(s.nominal);
+  } else if (!a.config.empty()) {
+    s.uncertainty = vehicle::load_uncertainty(a.config, s.nominal);
   }
+  if (a.uncertainty.empty() && !s.uncertainty.declared) s.uncertainty = vehicle::default_uncertainty(s.nominal);
   if (a.sampling == "latin_hypercube") s.uncertainty.sampling = vehicle::Sampling::latin_hypercube;
   else if (a.sampling == "monte_carlo") s.uncertainty.sampling = vehicle::Sampling::monte_carlo;
   else if (!a.sampling.empty()) throw InputError("--sampling: '" + a.sampling + "' is not latin_hypercube or monte_carlo");

@@ -61,22 +61,6 @@ StepMetrics step_metrics(const vehicle::Record& r, const char* column, double ta
   return m;
 }
 
-// How far the dives push the regulated heading off its setpoint (as the yaw step, on the gyro's
-// integral: a drifting bias would otherwise dominate a 100 s scenario).
-vehicle::Tracking heading_error(const vehicle::Record& r) {
-  const std::vector<double>& y = r.column("yaw_rad");
-  const std::vector<double>& sp = r.column("yaw_sp_rad");
-  vehicle::Tracking t;
-  double sum = 0.0;
-  for (std::size_t k = 0; k < y.size(); ++k) {
-    const double e = y[k] - sp[k];
-    sum += e * e;
-    t.peak = std::max(t.peak, std::abs(e));
-  }
-  t.rms = std::sqrt(sum / static_cast<double>(y.size()));
-  return t;
-}
-
 AxisPass judge(const StepMetrics& m, const control::AxisSpecs& s) {
   return {m.peak_time_s <= s.max_peak_time_s, m.overshoot_pct <= s.max_overshoot_pct, m.settling_time_s <= s.max_settling_time_s};
 }
@@ -128,7 +112,9 @@ SampleOutcome run_sample(const vehicle::VehicleParams& given, std::uint64_t sens
     const vehicle::Record r1 = run(p, sensor_seed, loop(1, g));
     const vehicle::ScenarioMetrics s1 = vehicle::scenario_metrics(r1, p);
     const vehicle::ScenarioMetrics s2 = vehicle::scenario_metrics(run(p, sensor_seed, loop(2, g)), p);
-    const vehicle::Tracking heading = heading_error(r1);
+    // The heading the dives push off its setpoint, on the gyro's integral as the yaw step (a
+    // drifting bias would otherwise dominate a 100 s scenario).
+    const vehicle::Tracking heading = vehicle::tracking(r1.column("yaw_rad"), r1.column("yaw_sp_rad"));
     out.scenario1_yaw_peak_rad = heading.peak;
     out.scenario1_yaw_rms_rad = heading.rms;
     out.scenario1_saturated_s = s1.saturated_s;

@@ -7,19 +7,6 @@ namespace microrov::vehicle {
 
 namespace {
 
-Tracking tracking(const std::vector<double>& truth, const std::vector<double>& sp) {
-  Tracking t;
-  double sum = 0.0;
-  for (std::size_t k = 0; k < truth.size(); ++k) {
-    const double e = truth[k] - sp[k];
-    if (!std::isfinite(e)) throw std::invalid_argument("scenario_metrics: the record has no setpoint at sample " + std::to_string(k));
-    sum += e * e;
-    t.peak = std::max(t.peak, std::abs(e));
-  }
-  t.rms = std::sqrt(sum / static_cast<double>(truth.size()));
-  return t;
-}
-
 Effort effort(const std::vector<double>& u) {
   Effort e;
   double sum = 0.0;
@@ -32,6 +19,19 @@ Effort effort(const std::vector<double>& u) {
 }
 
 }  // namespace
+
+Tracking tracking(const std::vector<double>& truth, const std::vector<double>& sp) {
+  Tracking t;
+  double sum = 0.0;
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    const double e = truth[k] - sp[k];
+    if (!std::isfinite(e)) throw std::invalid_argument("scenario_metrics: the record has no setpoint at sample " + std::to_string(k));
+    sum += e * e;
+    t.peak = std::max(t.peak, std::abs(e));
+  }
+  t.rms = std::sqrt(sum / static_cast<double>(truth.size()));
+  return t;
+}
 
 ScenarioMetrics scenario_metrics(const Record& r, const VehicleParams& p) {
   if (r.rows() < 2) throw std::invalid_argument("scenario_metrics: the record has fewer than two rows");

@@ -3,6 +3,8 @@
 // thruster limits. Errors use the simulator's true state, not the noisy measurement.
 #pragma once
 
+#include <vector>
+
 #include "microrov/vehicle/params.hpp"
 #include "microrov/vehicle/record.hpp"
 
@@ -26,6 +28,10 @@ struct ScenarioMetrics {
   double saturated_vertical_s = 0.0;  // |u_heave| at the vertical limit
   double saturated_rear_s = 0.0;      // a rear thruster (|u_yaw|, no surge) at its limit
 };
+
+// RMS and peak of output - setpoint, sample by sample; throws std::invalid_argument naming the
+// first sample where either is not finite (a record without setpoints).
+Tracking tracking(const std::vector<double>& output, const std::vector<double>& setpoint);
 
 // From a record of run_closed_loop (its telemetry columns); throws std::invalid_argument for a
 // record without rows or setpoints.
