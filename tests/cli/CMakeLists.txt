@@ -20,3 +20,14 @@ add_test(NAME cli.TuneRobustOnTwoRanksEqualsOneProcess
                  -DIGNORE=elapsed_s -P ${CMAKE_CURRENT_SOURCE_DIR}/run_mpi_equal.cmake)
 set_tests_properties(cli.RobustEnsembleOnTwoRanksEqualsOneProcess cli.TuneRobustOnTwoRanksEqualsOneProcess PROPERTIES ENVIRONMENT "${mpi_env}" TIMEOUT 120
                      SKIP_REGULAR_EXPRESSION "SKIPPED: " RUN_SERIAL TRUE)
+
+# Every command of the README's and docs' shell blocks, run as written on the built tree
+# (doc_commands.sh says which are not run and why). It flies the documented missions on the
+# emulated firmware, minutes of work that the sanitizer build would multiply: the Release pass
+# runs it. COST starts it first, beside the other suites.
+if(NOT MICROROV_SANITIZE)
+  add_test(NAME cli.DocCommandsWorkAsWritten
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:microrov>
+                   ${CMAKE_CURRENT_BINARY_DIR}/doc_commands)
+  set_tests_properties(cli.DocCommandsWorkAsWritten PROPERTIES ENVIRONMENT "${mpi_env}" TIMEOUT 900 COST 1000)
+endif()
