@@ -128,6 +128,22 @@ nlohmann::json robust_json(const Robust& r, const tune::RunResult& best) {
           {"costs", {{"mean", sum.mean}, {"worst", sum.worst}, {"p95", sum.p95}}}};
 }
 
+// Which gains of the best run sit on a bound of the search box (the active constraints), or that
+// the optimum is interior: a user reads whether a wider --bounds could do better.
+std::string active_bounds(const tune::CampaignResult& r) {
+  if (!r.best_on_bound) return "interior optimum";
+  std::string out;
+  auto add = [&](const char* name, double gain) {
+    const tune::Bound b = tune::bound_of(gain, r.settings);
+    if (b == tune::Bound::interior) return;
+    out += fmt::format("{}{} on the {} bound {:g}", out.empty() ? "" : ", ", name, b == tune::Bound::upper ? "upper" : "lower",
+                       b == tune::Bound::upper ? r.settings.hi : r.settings.lo);
+  };
+  add("kp", r.best.kp);
+  add("ki", r.best.ki);
+  return out + ": a wider --bounds may do better";
+}
+
 void print_robust(const Robust& r, const tune::RunResult& best, const std::string& cost_name) {
   const tune::CostSummary sum = tune::summarize(r.cost.costs(best.kp, best.ki));
   fmt::print("robust {} vehicles ({}, ensemble seed {}, {} uncertain parameters from {}), aggregate {}\n",
@@ -324,8 +340,8 @@ void run(TuneArgs a) {
   fmt::print("{:>6} {:>10} {:>10} {:>12} {:>8}\n", "seed", "kp", "ki", a.cost, "evals");
   for (const tune::RunResult& run : r.runs)
     fmt::print("{:>6} {:>10.3f} {:>10.3f} {:>12.6g} {:>8}\n", run.seed, run.kp, run.ki, run.cost, run.evaluations);
-  fmt::print("best   kp = {:.3f}, ki = {:.3f}, {} = {:.6g}{}\n", r.best.kp, r.best.ki, a.cost, r.best.cost,
-             r.best_on_bound ? "  (on a bound of the search box)" : "");
+  fmt::print("best   kp = {:.3f}, ki = {:.3f}, {} = {:.6g}  ({})\n", r.best.kp, r.best.ki, a.cost, r.best.cost,
+             active_bounds(r));
   fmt::print("stats  mean {:.6g}, std {:.3g}, worst {:.6g}   ({:.2f} s)\n", r.mean, r.std, r.worst, seconds);
   if (robust) print_robust(*robust, r.best, a.cost);
   if (terms) print_engineered(e, terms(r.best.kp, r.best.ki));

@@ -93,9 +93,7 @@ RunResult one_run(const std::function<double(double, double)>& cost, const Campa
 CampaignResult finish(CampaignResult r) {
   const CampaignSettings& s = r.settings;
   r.best = *std::min_element(r.runs.begin(), r.runs.end(), [](const RunResult& a, const RunResult& b) { return a.cost < b.cost; });
-  const double tol = 1e-3 * (s.hi - s.lo);
-  auto on = [&](double v) { return std::abs(v - s.lo) <= tol || std::abs(v - s.hi) <= tol; };
-  r.best_on_bound = on(r.best.kp) || on(r.best.ki);
+  r.best_on_bound = bound_of(r.best.kp, s) != Bound::interior || bound_of(r.best.ki, s) != Bound::interior;
   double sum = 0.0;
   r.worst = r.runs.front().cost;
   for (const RunResult& run : r.runs) {
@@ -110,6 +108,13 @@ CampaignResult finish(CampaignResult r) {
 }
 
 }  // namespace
+
+Bound bound_of(double gain, const CampaignSettings& s) {
+  const double tol = 1e-3 * (s.hi - s.lo);
+  if (std::abs(gain - s.hi) <= tol) return Bound::upper;
+  if (std::abs(gain - s.lo) <= tol) return Bound::lower;
+  return Bound::interior;
+}
 
 CampaignResult run_campaign(const std::function<double(double, double)>& cost, const CampaignSettings& s) {
   if (s.runs == 0) throw std::invalid_argument("runs: at least 1");

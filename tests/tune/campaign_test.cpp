@@ -34,6 +34,16 @@ TEST(Campaign, MpaOnThePaperHeaveLoopIsReproducibleAndReportsTheBound) {
   EXPECT_TRUE(a.best_on_bound);
 }
 
+TEST(Campaign, ABoundIsWithinAThousandthOfTheRange) {
+  CampaignSettings s;  // [20, 400]: 0.38 from a bound is on it
+  EXPECT_EQ(bound_of(400.0, s), Bound::upper);
+  EXPECT_EQ(bound_of(399.63, s), Bound::upper);
+  EXPECT_EQ(bound_of(399.6, s), Bound::interior);
+  EXPECT_EQ(bound_of(20.3, s), Bound::lower);
+  EXPECT_EQ(bound_of(20.4, s), Bound::interior);
+  EXPECT_EQ(bound_of(210.0, s), Bound::interior);
+}
+
 TEST(Campaign, EveryPeerRunsAtTheSameBudget) {
   const LinearEvaluator ev(vehicle::paper_yaw(), StepExperiment{});
   for (const std::string& name : algorithm_names()) {

@@ -43,6 +43,10 @@ TEST(TuneCostCli, ItaeIsThePapersAndPutsHeaveKpOnTheBound) {
   EXPECT_FALSE(j.contains("engineered"));
   EXPECT_NEAR(j["best"]["kp"].get<double>(), 400.0, 1e-6);
   EXPECT_TRUE(j["best"]["on_bound"].get<bool>());
+  // The text names the active bound.
+  const auto t = run_cli("tune --axis heave --cost itae --agents 30 --iterations 30 --runs 1");
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  EXPECT_NE(t.out.find("(kp on the upper bound 400: a wider --bounds may do better)"), std::string::npos) << t.out;
 }
 
 TEST(TuneCostCli, AUserPlantTunesInsideTheBox) {
@@ -52,6 +56,9 @@ TEST(TuneCostCli, AUserPlantTunesInsideTheBox) {
   EXPECT_FALSE(j["best"]["on_bound"].get<bool>());
   EXPECT_NEAR(j["best"]["kp"].get<double>(), 336.2, 3.0);
   EXPECT_NEAR(j["best"]["ki"].get<double>(), 73.9, 2.0);
+  const auto t = run_cli("tune --num 0.002 --den '1 0.8 0.2' --agents 30 --iterations 30 --runs 1");
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  EXPECT_NE(t.out.find("(interior optimum)"), std::string::npos) << t.out;
   EXPECT_EQ(run_cli("tune --cost engineer --runs 1").exit_code, 2);
 }
 

@@ -47,6 +47,10 @@ struct RunResult {
   std::vector<double> convergence;  // best cost after each evaluation
 };
 
+// Where a gain sits in the search box: on a bound means within 0.1 % of the range from it.
+enum class Bound { interior, lower, upper };
+Bound bound_of(double gain, const CampaignSettings& s);
+
 struct CampaignResult {
   CampaignSettings settings;
   std::vector<RunResult> runs;
