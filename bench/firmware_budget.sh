@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The firmware's resource budget on the ATmega328P: flash (text + data) <= 16384 B, RAM
-# (data + bss) <= 1024 B, and the worst control step <= 4000 cycles as measured by
-# `microrov fil` (Scenarios I and II, GPIOR0 probe) and by `microrov station --fil` on surge legs. Builds nothing; exits 1 over budget, 2 when
+# The firmware's resource budget on the ATmega328P: flash (text + data) <= 28672 B (32 KB less
+# Optiboot's 512 B and 3.5 KB kept free), RAM (data + bss) <= 1536 B (2 KB less 512 B of stack),
+# and the worst control step <= 4000 cycles as measured by `microrov fil` (Scenarios I and II, GPIOR0 probe) and by `microrov station --fil` on surge legs. Builds nothing; exits 1 over budget, 2 when
 # the build lacks the firmware or microrov. CTest runs it as firmware.BudgetWithCycles.
 #   bench/firmware_budget.sh [BUILD_DIR] [FIRMWARE_ELF]   (default build/release)
 set -euo pipefail
@@ -9,8 +9,8 @@ set -euo pipefail
 build=${1:-build/release}
 elf=${2:-$build/firmware/microrov_fw.elf}
 microrov=$build/apps/microrov/microrov
-flash_max=16384
-ram_max=1024
+flash_max=28672
+ram_max=1536
 step_max=4000
 duration=${FIRMWARE_BUDGET_DURATION:-20}
 

@@ -50,9 +50,11 @@ add_custom_target(firmware ALL DEPENDS ${fw_elf} ${fw_hex})
 set(MICROROV_FIRMWARE_ELF ${fw_elf} CACHE INTERNAL "The vehicle firmware ELF (ATmega328P)")
 
 if(MICROROV_BUILD_TESTS)
+  # The budget follows the chip: 32 KB of flash less Optiboot's 512 B and 3.5 KB kept free for
+  # the builder; 2 KB of RAM less 512 B kept for the stack.
   enable_testing()  # this directory comes before the top level's enable_testing()
   add_test(NAME firmware.Budget
-           COMMAND ${CMAKE_COMMAND} -DAVR_SIZE=${MICROROV_AVR_SIZE} -DELF=${fw_elf} -DFLASH_MAX=16384 -DRAM_MAX=1024
+           COMMAND ${CMAKE_COMMAND} -DAVR_SIZE=${MICROROV_AVR_SIZE} -DELF=${fw_elf} -DFLASH_MAX=28672 -DRAM_MAX=1536
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_budget.cmake)
   # The same limits and the worst control step in the emulator (needs microrov, built with the
   # tests): 20 emulated seconds of each scenario.
