@@ -1,7 +1,7 @@
 // The vehicle firmware: boot (reset cause, parameters, sensors), then the main loop: feed the
-// received bytes to the MAVLink decoder, copy a byte of changed parameters to EEPROM, and at
-// each control tick read the sensors, run the control step and send the telemetry. The
-// watchdog is petted once per pass.
+// received bytes to the MAVLink decoder with the time they are read, copy a byte of changed
+// parameters to EEPROM, and at each control tick read the sensors, run the control step and
+// send the telemetry. The watchdog is petted once per pass.
 #include <avr/eeprom.h>
 #include <avr/interrupt.h>
 
@@ -14,26 +14,26 @@ using namespace microrov;
 using namespace microrov::fw;
 
 namespace {
-// CRC_EXTRA of the messages the vehicle acts on; every other id is dropped by the decoder
-// (a smaller switch than link::crc_extra_of, and no time spent on frames it would ignore).
-int16_t received_crc_extra(uint32_t id) {
-  if (id > 0xFF) return -1;
+// The checks of the messages the vehicle acts on; every other id is dropped by the decoder (a
+// smaller switch than link::message_check_of, and no time spent on frames it would ignore).
+link::MessageCheck received_check(uint32_t id) {
+  if (id > 0xFF) return link::MessageCheck{0, 0};
   switch (static_cast<uint8_t>(id)) {
-    case link::Heartbeat::id: return link::Heartbeat::crc_extra;
-    case link::ParamRequestList::id: return link::ParamRequestList::crc_extra;
-    case link::ParamRequestRead::id: return link::ParamRequestRead::crc_extra;
-    case link::ParamSet::id: return link::ParamSet::crc_extra;
-    case link::ManualControl::id: return link::ManualControl::crc_extra;
-    case link::CommandLong::id: return link::CommandLong::crc_extra;
-    case link::SetPositionTargetLocalNed::id: return link::SetPositionTargetLocalNed::crc_extra;
-    default: return -1;
+    case link::Heartbeat::id: return link::check_of<link::Heartbeat>();
+    case link::ParamRequestList::id: return link::check_of<link::ParamRequestList>();
+    case link::ParamRequestRead::id: return link::check_of<link::ParamRequestRead>();
+    case link::ParamSet::id: return link::check_of<link::ParamSet>();
+    case link::ManualControl::id: return link::check_of<link::ManualControl>();
+    case link::CommandLong::id: return link::check_of<link::CommandLong>();
+    case link::SetPositionTargetLocalNed::id: return link::check_of<link::SetPositionTargetLocalNed>();
+    default: return link::MessageCheck{0, 0};
   }
 }
 
 // The largest frame the vehicle takes: SET_POSITION_TARGET_LOCAL_NED (no extensions: its length
 // is common.xml's full one), signed.
 constexpr uint16_t rx_capacity = link::frame_capacity<link::SetPositionTargetLocalNed>() + link::signature_len;
-link::BasicDecoder<rx_capacity> rx(&received_crc_extra);
+link::BasicDecoder<rx_capacity> rx(&received_check);
 Vehicle vehicle;
 
 // Copies the parameter image to EEPROM a byte at a time, never waiting for the EEPROM.
@@ -87,8 +87,12 @@ int main() {
     // the reply, and the watchdog resets the vehicle within 120 ms, as for any stalled loop.
     if (vehicle.reboot_requested()) for (;;) {}
     hal::watchdog_pet();
+    // Bytes carry the time they are read: a frame left incomplete for frame_gap_ms (a corrupted
+    // length byte, a cut frame) is given up, and what came behind it parsed again.
     uint8_t b;
-    while (hal::uart_read(b)) rx.push(b, on_frame);
+    const uint32_t rx_ms = hal::millis();
+    while (hal::uart_read(b)) rx.push(b, rx_ms, on_frame);
+    rx.expire(rx_ms, on_frame);
     eeprom_writer.poll();
     if (!hal::tick_due()) continue;
     const uint32_t now = hal::millis();

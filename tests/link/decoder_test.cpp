@@ -149,12 +149,13 @@ TEST(Decoder, FindsAFrameThatCutAnotherShort) {
 }
 
 TEST(Decoder, HandsOverSeveralFramesFromOneRejectedCandidate) {
-  // Noise that looks like a long HEARTBEAT header hides two frames until its CRC fails.
-  Bytes stream = {0xFD, 0x60, 0x00, 0x00, 0x00, 0x01, 0x01, 0x00, 0x00, 0x00};
+  // Noise that looks like a SET_POSITION_TARGET_LOCAL_NED header (53 bytes) hides two frames
+  // until its CRC fails.
+  Bytes stream = {0xFD, 0x35, 0x00, 0x00, 0x00, 0x01, 0x01, 0x54, 0x00, 0x00};
   const Bytes hb = bytes(reference::kHeartbeat);
   append(stream, hb);
   append(stream, hb);
-  while (stream.size() < link::header_len + 0x60 + link::checksum_len) stream.push_back(0x55);
+  while (stream.size() < link::header_len + 0x35 + link::checksum_len) stream.push_back(0x55);
   link::Decoder d;
   link_test::Collector c;
   for (std::size_t i = 0; i + 1 < stream.size(); ++i) d.push(stream[i], c);
@@ -215,7 +216,7 @@ TEST(Decoder, SkipsUnknownMessageIds) {
 }
 
 TEST(Decoder, AcceptsMoreIdsThroughItsLookup) {
-  link::Decoder d([](uint32_t id) -> int16_t { return id == 1 ? 124 : link::crc_extra_of(id); });
+  link::Decoder d([](uint32_t id) { return id == 1 ? link::MessageCheck{124, 43} : link::message_check_of(id); });
   Bytes stream = link_test::raw_frame(1, 124, Bytes(31, 0x22));
   append(stream, bytes(reference::kHeartbeat));
   EXPECT_EQ(decode_all(d, stream).size(), 2u);
@@ -361,6 +362,192 @@ TEST(Decoder, RecoversEveryIntactFrameFromAHundredThousandRandomBytes) {
   EXPECT_EQ(c.frames, expected);
   EXPECT_GT(d.stats().crc_errors + d.stats().unknown_ids, 0u);
   expect_accounted(d, stream.size(), c.frames);
+}
+
+TEST(Decoder, RefusesALengthLongerThanItsMessageAtOnce) {
+  // A HEARTBEAT has 9 payload bytes: any longer claim is a corrupted length byte, refused without
+  // waiting for the bytes it claims, so the next frame is decoded as soon as it is in.
+  const Bytes hb = bytes(reference::kHeartbeat);
+  for (int len = link::Heartbeat::max_length + 1; len <= 255; ++len) {
+    Bytes stream = hb;
+    stream[1] = static_cast<uint8_t>(len);
+    append(stream, hb);
+    link::Decoder d;
+    const std::vector<Bytes> got = decode_all(d, stream);
+    ASSERT_EQ(got.size(), 1u) << "len " << len;
+    EXPECT_EQ(got[0], hb);
+    EXPECT_EQ(d.stats().length_errors, 1u) << "len " << len;
+    EXPECT_EQ(d.buffered(), 0u) << "len " << len;
+    expect_accounted(d, stream.size(), got);
+  }
+  // Extensions not modelled still fit: MANUAL_CONTROL is 11 bytes here, 30 on the wire.
+  EXPECT_EQ(link::message_check_of(link::ManualControl::id).max_length, 30);
+  EXPECT_EQ(link::message_check_of(link::ServoOutputRaw::id).max_length, 37);
+  EXPECT_FALSE(link::message_check_of(1).known());
+  EXPECT_FALSE(link::message_check_of(0x10000).known());
+  Bytes manual = link_test::raw_frame(link::ManualControl::id, link::ManualControl::crc_extra, Bytes(30, 0x11));
+  link::Decoder d;
+  EXPECT_EQ(decode_all(d, manual).size(), 1u);
+}
+
+TEST(Decoder, GivesUpAFrameAfterAGapInItsBytes) {
+  const Bytes hb = bytes(reference::kHeartbeat);
+  link_test::Collector c;
+  link::Decoder d;
+  d.push(hb.data(), 12, 1000, c);  // cut after 12 bytes
+  d.push(hb.data(), hb.size(), 1000 + link::frame_gap_ms + 1, c);
+  ASSERT_EQ(c.frames.size(), 1u);
+  EXPECT_EQ(c.frames[0], hb);
+  EXPECT_EQ(d.stats().gap_drops, 1u);
+  EXPECT_EQ(d.stats().bytes_dropped, 12u);
+  EXPECT_EQ(d.stats().crc_errors, 0u) << "given up at the gap, not when the next bytes made its CRC fail";
+  expect_accounted(d, 12 + hb.size(), c.frames);
+
+  // A gap of frame_gap_ms itself is still inside a frame, across a wrap of the clock too.
+  link::Decoder w;
+  link_test::Collector cw;
+  const uint32_t t0 = 0xFFFFFFF0u;
+  w.push(hb.data(), 12, t0, cw);
+  w.push(hb.data() + 12, hb.size() - 12, t0 + link::frame_gap_ms, cw);
+  ASSERT_EQ(cw.frames.size(), 1u);
+  EXPECT_EQ(w.stats().gap_drops, 0u);
+  w.push(hb.data(), 12, t0 + link::frame_gap_ms, cw);
+  w.expire(t0 + 2 * link::frame_gap_ms + 1, cw);
+  EXPECT_EQ(w.buffered(), 0u);
+  EXPECT_EQ(w.stats().gap_drops, 1u);
+}
+
+TEST(Decoder, ExpireHandsOverTheFramesHeldBehindABadCandidate) {
+  // A MANUAL_CONTROL of x alone (2 payload bytes) whose length byte says 30 (its longest) waits
+  // for 42 bytes; a HEARTBEAT after it is complete, but found only when the candidate is given up.
+  link::ManualControl m;
+  m.x = 300;
+  Bytes bad = frame_of(m);
+  ASSERT_EQ(bad[1], 2);
+  bad[1] = 30;
+  const Bytes hb = bytes(reference::kHeartbeat);
+  link::Decoder d;
+  link_test::Collector c;
+  d.push(bad.data(), bad.size(), 0, c);
+  d.push(hb.data(), hb.size(), 2, c);
+  d.expire(2 + link::frame_gap_ms, c);
+  EXPECT_TRUE(c.frames.empty());
+  d.expire(3 + link::frame_gap_ms, c);
+  ASSERT_EQ(c.frames.size(), 1u);
+  EXPECT_EQ(c.frames[0], hb);
+  EXPECT_EQ(d.stats().gap_drops, 1u);
+  EXPECT_EQ(d.buffered(), 0u);
+  expect_accounted(d, bad.size() + hb.size(), c.frames);
+}
+
+namespace {
+
+// A frame sent at a time (ms).
+struct Sent {
+  uint32_t at_ms;
+  Bytes frame;
+};
+struct Delivered {
+  uint32_t at_ms;
+  Bytes frame;
+};
+
+// The link as the vehicle's main loop sees it at 115200 baud: a frame's bytes follow each other
+// every 87 us from its send time; each millisecond the bytes that came are pushed with that time,
+// then expire() runs.
+template <typename D>
+std::vector<Delivered> run_link(D& d, const std::vector<Sent>& sent, uint32_t end_ms) {
+  std::vector<std::pair<uint32_t, uint8_t>> bytes;
+  for (const Sent& s : sent)
+    for (std::size_t i = 0; i < s.frame.size(); ++i)
+      bytes.emplace_back(s.at_ms + static_cast<uint32_t>(i * 87 / 1000), s.frame[i]);
+  std::vector<Delivered> out;
+  uint32_t now = 0;
+  auto handler = [&](const link::Frame& f) { out.push_back({now, Bytes(f.data, f.data + f.size)}); };
+  std::size_t k = 0;
+  for (now = 0; now <= end_ms; ++now) {
+    for (; k < bytes.size() && bytes[k].first <= now; ++k) d.push(bytes[k].second, now, handler);
+    d.expire(now, handler);
+  }
+  return out;
+}
+
+// Heartbeats at 1 Hz for 6 s, with or without 10 Hz traffic (MANUAL_CONTROL and
+// SET_POSITION_TARGET_LOCAL_NED, as the station streams them) in between.
+std::vector<Sent> heartbeat_stream(bool traffic) {
+  std::vector<Sent> s;
+  link::Sender gcs(255, 190);
+  link::Heartbeat h;
+  h.type = 6;  // MAV_TYPE_GCS
+  for (uint32_t t = 0; t < 6000; t += 50) {
+    auto add = [&](const auto& m) {
+      Bytes b(link::frame_capacity<std::decay_t<decltype(m)>>());
+      b.resize(gcs.encode(b.data(), m));
+      s.push_back({t, b});
+    };
+    if (t % 1000 == 0) add(h);
+    if (!traffic) continue;
+    if (t % 100 == 50) {
+      link::ManualControl m;
+      m.x = static_cast<int16_t>(t % 700);
+      m.z = 400;
+      m.r = -200;
+      m.target = 1;
+      add(m);
+    }
+    if (t % 200 == 100) add(link::depth_yaw_target(1.5f, 0.25f, 1, 1, t));
+  }
+  return s;
+}
+
+// Flips each bit of frame `hit`, one per run, and checks that the decoder loses that frame and no
+// other, and hands each over within the frame's own transmission time and frame_gap_ms.
+template <typename D>
+void expect_only_the_frame_hit_is_lost(const std::vector<Sent>& clean, std::size_t hit) {
+  const std::size_t nbits = clean[hit].frame.size() * 8;
+  for (std::size_t bit = 0; bit < nbits; ++bit) {
+    std::vector<Sent> sent = clean;
+    Bytes& f = sent[hit].frame;
+    f[bit / 8] = static_cast<uint8_t>(f[bit / 8] ^ (1u << (bit % 8)));
+    D d;
+    const std::vector<Delivered> got = run_link(d, sent, 6200);
+    std::vector<Sent> expected = clean;
+    expected.erase(expected.begin() + static_cast<std::ptrdiff_t>(hit));
+    ASSERT_EQ(got.size(), expected.size()) << "frame " << hit << " byte " << bit / 8 << " bit " << bit % 8;
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      ASSERT_EQ(got[i].frame, expected[i].frame) << "byte " << bit / 8 << " bit " << bit % 8 << ", frame " << i;
+      const uint32_t late = got[i].at_ms - expected[i].at_ms;
+      ASSERT_LE(late, expected[i].frame.size() * 87 / 1000 + link::frame_gap_ms + 1u)
+          << "byte " << bit / 8 << " bit " << bit % 8 << ": frame " << i << " held back " << late << " ms";
+    }
+  }
+}
+
+std::size_t index_of_heartbeat(const std::vector<Sent>& s, uint32_t at_ms) {
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s[i].at_ms == at_ms && s[i].frame[7] == 0) return i;
+  return s.size();
+}
+
+}  // namespace
+
+TEST(Decoder, OneFlippedBitInAHeartbeatStreamLosesOnlyTheFrameHit) {
+  const std::vector<Sent> quiet = heartbeat_stream(false);
+  const std::size_t hb = index_of_heartbeat(quiet, 2000);
+  ASSERT_LT(hb, quiet.size());
+  expect_only_the_frame_hit_is_lost<link::Decoder>(quiet, hb);
+  expect_only_the_frame_hit_is_lost<link::BasicDecoder<78>>(quiet, hb);  // the vehicle's size
+}
+
+TEST(Decoder, OneFlippedBitWithTrafficBetweenHeartbeatsLosesOnlyTheFrameHit) {
+  const std::vector<Sent> busy = heartbeat_stream(true);
+  const std::size_t hb = index_of_heartbeat(busy, 2000);
+  ASSERT_LT(hb, busy.size());
+  // The heartbeat, and the traffic frames either side of it (a bad one can hold the heartbeat).
+  for (std::size_t hit : {hb - 1, hb, hb + 1}) {
+    expect_only_the_frame_hit_is_lost<link::Decoder>(busy, hit);
+    expect_only_the_frame_hit_is_lost<link::BasicDecoder<78>>(busy, hit);
+  }
 }
 
 }  // namespace microrov

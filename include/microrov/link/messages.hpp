@@ -23,6 +23,8 @@ namespace link {
 
 // Id and CRC_EXTRA, and common.xml's base and full payload lengths, as published; Length and
 // BaseLength as the field list adds them up (MICROROV_LINK_LENGTHS), checked against them.
+// max_length is common.xml's full length: the longest payload a sender of this dialect puts on
+// the wire, extensions not modelled here included (the decoder refuses a longer claim).
 template <uint32_t Id, uint8_t CrcExtra, uint8_t XmlBaseLength, uint8_t XmlLength, unsigned Length, unsigned BaseLength>
 struct MessageInfo {
   static_assert(BaseLength == XmlBaseLength, "the base fields add up to common.xml's base length");
@@ -31,6 +33,7 @@ struct MessageInfo {
   static constexpr uint8_t crc_extra = CrcExtra;
   static constexpr uint8_t length = static_cast<uint8_t>(Length);
   static constexpr uint8_t base_length = static_cast<uint8_t>(BaseLength);
+  static constexpr uint8_t max_length = XmlLength;
 };
 #if __cplusplus < 201703L
 // C++14 needs namespace-scope definitions once a constant is bound to a reference.
@@ -42,7 +45,22 @@ template <uint32_t I, uint8_t C, uint8_t XB, uint8_t XL, unsigned L, unsigned B>
 constexpr uint8_t MessageInfo<I, C, XB, XL, L, B>::length;
 template <uint32_t I, uint8_t C, uint8_t XB, uint8_t XL, unsigned L, unsigned B>
 constexpr uint8_t MessageInfo<I, C, XB, XL, L, B>::base_length;
+template <uint32_t I, uint8_t C, uint8_t XB, uint8_t XL, unsigned L, unsigned B>
+constexpr uint8_t MessageInfo<I, C, XB, XL, L, B>::max_length;
 #endif
+
+// What a receiver checks a frame of one id against: its CRC_EXTRA and the longest payload its
+// message has on the wire. max_length 0 marks an id not known (a MAVLink 2 payload keeps at least
+// one byte, so no message has 0).
+struct MessageCheck {
+  uint8_t crc_extra;
+  uint8_t max_length;
+  bool known() const { return max_length != 0; }
+};
+template <typename Msg>
+constexpr MessageCheck check_of() {
+  return MessageCheck{Msg::crc_extra, Msg::max_length};
+}
 
 // ---- how a message is declared ----
 // Once: an X-macro lists its fields in wire order, and the struct expands the list.
@@ -396,30 +414,36 @@ struct Statustext : MessageInfo<253, 83, 51, 54, MICROROV_LINK_LENGTHS(MICROROV_
   MICROROV_LINK_MESSAGE(MICROROV_LINK_STATUSTEXT)
 };
 
-// CRC_EXTRA of the messages above, -1 for any other id (the decoder cannot check those).
-inline int16_t crc_extra_of(uint32_t msgid) {
+// The checks of the messages above; not known() for any other id (the decoder cannot check those).
+inline MessageCheck message_check_of(uint32_t msgid) {
   // All ids of the subset fit a byte, and an 8-bit switch is a third the size on the AVR; a
   // message with a larger id needs its own test before this one.
   static_assert(Statustext::id <= 0xFFu && NamedValueFloat::id <= 0xFFu, "8-bit switch");
-  if (msgid > 0xFFu) return -1;
+  if (msgid > 0xFFu) return MessageCheck{0, 0};
   switch (static_cast<uint8_t>(msgid)) {
-    case Heartbeat::id: return Heartbeat::crc_extra;
-    case ParamRequestRead::id: return ParamRequestRead::crc_extra;
-    case ParamRequestList::id: return ParamRequestList::crc_extra;
-    case ParamValue::id: return ParamValue::crc_extra;
-    case ParamSet::id: return ParamSet::crc_extra;
-    case ScaledPressure::id: return ScaledPressure::crc_extra;
-    case Attitude::id: return Attitude::crc_extra;
-    case LocalPositionNed::id: return LocalPositionNed::crc_extra;
-    case ServoOutputRaw::id: return ServoOutputRaw::crc_extra;
-    case ManualControl::id: return ManualControl::crc_extra;
-    case CommandLong::id: return CommandLong::crc_extra;
-    case CommandAck::id: return CommandAck::crc_extra;
-    case SetPositionTargetLocalNed::id: return SetPositionTargetLocalNed::crc_extra;
-    case NamedValueFloat::id: return NamedValueFloat::crc_extra;
-    case Statustext::id: return Statustext::crc_extra;
-    default: return -1;
+    case Heartbeat::id: return check_of<Heartbeat>();
+    case ParamRequestRead::id: return check_of<ParamRequestRead>();
+    case ParamRequestList::id: return check_of<ParamRequestList>();
+    case ParamValue::id: return check_of<ParamValue>();
+    case ParamSet::id: return check_of<ParamSet>();
+    case ScaledPressure::id: return check_of<ScaledPressure>();
+    case Attitude::id: return check_of<Attitude>();
+    case LocalPositionNed::id: return check_of<LocalPositionNed>();
+    case ServoOutputRaw::id: return check_of<ServoOutputRaw>();
+    case ManualControl::id: return check_of<ManualControl>();
+    case CommandLong::id: return check_of<CommandLong>();
+    case CommandAck::id: return check_of<CommandAck>();
+    case SetPositionTargetLocalNed::id: return check_of<SetPositionTargetLocalNed>();
+    case NamedValueFloat::id: return check_of<NamedValueFloat>();
+    case Statustext::id: return check_of<Statustext>();
+    default: return MessageCheck{0, 0};
   }
+}
+
+// CRC_EXTRA of the messages above, -1 for any other id.
+inline int16_t crc_extra_of(uint32_t msgid) {
+  const MessageCheck c = message_check_of(msgid);
+  return c.known() ? c.crc_extra : -1;
 }
 
 }  // namespace link
