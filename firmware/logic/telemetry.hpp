@@ -89,6 +89,10 @@ enum Text : uint8_t {
   t_gyro_fault,
   t_prom_crc,
   t_exp_done,
+  t_depth_sp_refused,
+  t_yaw_sp_refused,
+  t_setpoint_frame,
+  t_sticks_refused,
   text_count
 };
 
@@ -104,7 +108,11 @@ static const char text_table[] FW_FLASH =
     "\x02" "depth sensor: manual\0"
     "\x02" "gyro fault: manual\0"
     "\x03" "depth PROM CRC bad\0"
-    "\x06" "experiment done";
+    "\x06" "experiment done\0"
+    "\x04" "depth setpoint refused: range\0"
+    "\x04" "yaw setpoint refused: range\0"
+    "\x04" "setpoint refused: frame\0"
+    "\x04" "sticks refused: range";
 
 // Copies text t into out (NUL-padded) and returns its severity.
 template <unsigned N>
@@ -119,6 +127,7 @@ inline uint8_t text_of(Text t, char (&out)[N]) {
 
 // Pending texts as one bit each: a text raised twice before it is sent goes out once, and they
 // leave in Text order.
+static_assert(text_count <= 16, "one bit per text in TextQueue");
 class TextQueue {
  public:
   void push(Text t) { pending_ = static_cast<uint16_t>(pending_ | (1u << t)); }

@@ -158,6 +158,12 @@ class Vehicle {
   }
   __attribute__((noinline)) void rebuild_controller() { mimo() = Controller(controller_config()); }
   void neutral_sticks() { surge_ = heave_ = yaw_ = 0.0f; }
+  // A MANUAL_CONTROL axis into out: true when in [lo, 1000], or unused (INT16_MAX: neutral).
+  static bool stick(int16_t v, int16_t lo, int16_t neutral, int16_t& out) {
+    constexpr int16_t axis_unused = 32767;
+    out = v == axis_unused ? neutral : v;
+    return v == axis_unused || (v >= lo && v <= 1000);
+  }
   uint16_t hb_timeout_ms() const { return hb_timeout_ms_; }
   void command(const link::PayloadReader& rd, uint8_t sysid, uint8_t compid, uint32_t now_ms);
   void enter_mode(Mode previous);
@@ -338,14 +344,22 @@ inline void Vehicle::on_frame(const link::Frame& f, uint32_t now_ms) {
     case link::ManualControl::id: {
       // x, z, r and target, read in place at link::ManualControl's offsets.
       // x forward, r clockwise: +-1000; z ArduSub-style 0..1000 with 500 neutral, up positive,
-      // while the vertical command is positive down.
+      // while the vertical command is positive down. An axis out of its range refuses the
+      // message (sticks as they were, and a STATUSTEXT): scaled, it would ask for more than the
+      // thruster limits. INT16_MAX, MAVLink's "axis not used", is the axis at neutral.
       using Sticks = link::ManualControl::Layout;
       const link::PayloadReader rd(f.payload(), f.payload_len());
       const uint8_t target = rd.u8(offsetof(Sticks, target));
       if (target != 0 && target != vehicle_sysid) break;
-      surge_ = static_cast<float>(rd.i16(offsetof(Sticks, x))) * rear_per_stick_;
-      yaw_ = static_cast<float>(rd.i16(offsetof(Sticks, r))) * rear_per_stick_;
-      heave_ = static_cast<float>(500 - rd.i16(offsetof(Sticks, z))) * vert_per_stick_;
+      int16_t x, z, r;
+      if (!stick(rd.i16(offsetof(Sticks, x)), -1000, 0, x) || !stick(rd.i16(offsetof(Sticks, z)), 0, 500, z) ||
+          !stick(rd.i16(offsetof(Sticks, r)), -1000, 0, r)) {
+        texts_.push(t_sticks_refused);
+        break;
+      }
+      surge_ = static_cast<float>(x) * rear_per_stick_;
+      yaw_ = static_cast<float>(r) * rear_per_stick_;
+      heave_ = static_cast<float>(500 - z) * vert_per_stick_;
       break;
     }
     case link::SetPositionTargetLocalNed::id: {
@@ -355,14 +369,30 @@ inline void Vehicle::on_frame(const link::Frame& f, uint32_t now_ms) {
       const link::PayloadReader rd(f.payload(), f.payload_len());
       const uint8_t target = rd.u8(offsetof(Target, target_system));
       if (target != 0 && target != vehicle_sysid) break;
+      // A setpoint out of range refuses the message, with a STATUSTEXT, rather than being
+      // clamped: a depth of 1e30 m or +inf would become the depth limit (full thrust down), a
+      // yaw in degrees a wrong heading. Depth in [0, DEPTH_MAX_M], yaw within +-3 pi (wrapped
+      // then); NaN fails every comparison. Only MAV_FRAME_LOCAL_NED says what z and yaw are.
       const uint16_t mask = rd.u16(offsetof(Target, type_mask));
+      const bool use_z = (mask & link::position_target_z_ignore) == 0;
+      const bool use_yaw = (mask & link::position_target_yaw_ignore) == 0;
       const float z = rd.f32(offsetof(Target, z)), yaw = rd.f32(offsetof(Target, yaw));
-      if ((mask & link::position_target_z_ignore) == 0 && z == z) {  // NaN compares unequal
-        const float maxd = params_[p_depth_max_m];
-        depth_sp_ = z < 0.0f ? 0.0f : (z > maxd ? maxd : z);
+      Text refused = text_count;
+      if (rd.u8(offsetof(Target, coordinate_frame)) != link::mav_frame_local_ned)
+        refused = t_setpoint_frame;
+      else if (use_z && !(z >= 0.0f && z <= params_[p_depth_max_m]))
+        refused = t_depth_sp_refused;
+      else if (use_yaw && !(yaw > -3.0f * pi_f && yaw < 3.0f * pi_f))
+        refused = t_yaw_sp_refused;
+      if (refused != text_count) {
+        texts_.push(refused);
+        break;
+      }
+      if (use_z) {
+        depth_sp_ = z;
         have_depth_sp_ = true;
       }
-      if ((mask & link::position_target_yaw_ignore) == 0 && yaw > -3.0f * pi_f && yaw < 3.0f * pi_f) {  // NaN fails
+      if (use_yaw) {
         yaw_sp_ = wrap_pi(yaw);
         have_yaw_sp_ = true;
       }
@@ -414,14 +444,21 @@ __attribute__((always_inline)) inline void Vehicle::command(const link::PayloadR
   const float param1 = rd.f32(offsetof(Cmd, param));
   uint8_t result = link::mav_result_unsupported;
   const bool link_up = sup_.link_ok(now_ms, hb_timeout_ms());
+  // Parameters are taken only as the command defines them: arm 0 or 1, a mode one of ours and
+  // whole (5.5 is no mode); anything else (NaN, infinities included) is DENIED, not rounded.
   if (cmd == link::mav_cmd_component_arm_disarm) {
-    const bool on = param1 > 0.5f;
-    if (on && !sup_.armed()) latch_rates();
-    result = sup_.arm(on, link_up);
+    const bool on = param1 == 1.0f;
+    if (!on && param1 != 0.0f) {
+      result = link::mav_result_denied;
+    } else {
+      if (on && !sup_.armed()) latch_rates();
+      result = sup_.arm(on, link_up);
+    }
   } else if (cmd == link::mav_cmd_do_set_mode) {
     const float m = rd.f32(offsetof(Cmd, param) + sizeof(float));  // param2
-    result = (m >= 0.0f && m < static_cast<float>(link::mode_count))
-                 ? sup_.set_mode(static_cast<Mode>(static_cast<uint8_t>(m)), !depth_health_.fault(), !gyro_health_.fault())
+    const uint8_t mode = (m >= 0.0f && m < static_cast<float>(link::mode_count)) ? static_cast<uint8_t>(m) : link::mode_count;
+    result = mode < link::mode_count && static_cast<float>(mode) == m
+                 ? sup_.set_mode(static_cast<Mode>(mode), !depth_health_.fault(), !gyro_health_.fault())
                  : link::mav_result_denied;
   } else if (cmd == link::mav_cmd_preflight_reboot_shutdown) {
     // param1 = 1: reboot the autopilot; only when disarmed, as ArduPilot.

@@ -685,4 +685,162 @@ TEST(Vehicle, TurbidityOversamplesCalibratesAndFlagsARail) {
   EXPECT_NEAR(r.v.turbidity(), (19 * 5.0 / 1023.0 - 0.1) * 40.0, 1e-4);
 }
 
+// ---- absurd commands are refused, not clamped or rounded ----
+
+TEST(Vehicle, ArmWithAParam1OtherThanZeroOrOneIsDenied) {
+  Rig r;
+  r.run(200);
+  const float inf = std::numeric_limits<float>::infinity();
+  for (float p1 : {0.7f, 2.0f, -1.0f, inf, std::numeric_limits<float>::quiet_NaN(), 1e30f}) {
+    r.arm(true);  // armed before each: a bad disarm must not disarm either
+    ASSERT_EQ(r.last_ack(), mlink::mav_result_accepted);
+    r.arm(false);
+    ASSERT_EQ(r.last_ack(), mlink::mav_result_accepted);
+    r.command(mlink::mav_cmd_component_arm_disarm, p1);
+    EXPECT_EQ(r.last_ack(), mlink::mav_result_denied) << p1;
+    EXPECT_EQ(r.v.mode(), Mode::disarmed) << p1;
+    r.arm(true);
+    r.command(mlink::mav_cmd_component_arm_disarm, p1 == 0.7f ? 0.3f : p1);
+    EXPECT_EQ(r.last_ack(), mlink::mav_result_denied) << p1;
+    EXPECT_EQ(r.v.mode(), Mode::manual) << p1;
+    r.arm(false);
+    r.seen();
+  }
+}
+
+TEST(Vehicle, SetModeToANonIntegralOrUnknownModeIsDenied) {
+  Rig r;
+  bring_up(r, Mode::manual);
+  const float inf = std::numeric_limits<float>::infinity();
+  for (float m : {5.5f, 3.999f, 0.5f, -1.0f, 6.0f, 255.0f, inf, -inf, std::numeric_limits<float>::quiet_NaN(), 1e30f}) {
+    r.command(mlink::mav_cmd_do_set_mode, 1.0f, m);
+    EXPECT_EQ(r.last_ack(), mlink::mav_result_denied) << m;
+    EXPECT_EQ(r.v.mode(), Mode::manual) << m;
+  }
+  r.mode(Mode::depth_heading_hold);
+  EXPECT_EQ(r.last_ack(), mlink::mav_result_accepted);
+  EXPECT_EQ(r.v.mode(), Mode::depth_heading_hold);
+}
+
+TEST(Vehicle, DepthSetpointOutOfRangeIsRefusedAndSaid) {
+  Rig r;
+  bring_up(r, Mode::depth_heading_hold);
+  r.setpoint(1.5f, 0.2f);
+  r.run(200);
+  r.seen();
+  const float inf = std::numeric_limits<float>::infinity();
+  const float max = r.v.params()[fw::p_depth_max_m];
+  for (float z : {inf, -inf, 1e30f, -1e30f, std::numeric_limits<float>::quiet_NaN(), -0.01f, max + 0.01f}) {
+    r.setpoint(z, 0.4f);
+    r.run(100);
+    EXPECT_FLOAT_EQ(r.v.depth_setpoint(), 1.5f) << z;
+    EXPECT_FLOAT_EQ(r.v.yaw_setpoint(), 0.2f) << z << ": a refused message changes nothing";
+    EXPECT_TRUE(has_text(r.seen(), "depth setpoint refused: range")) << z;
+  }
+  // The thrusters never went to their limit for it.
+  EXPECT_LT(std::fabs(r.tick().vertical), r.v.params()[fw::p_vert_max]);
+  for (float z : {0.0f, max}) {
+    r.setpoint(z, 0.2f);
+    EXPECT_FLOAT_EQ(r.v.depth_setpoint(), z);
+  }
+  EXPECT_FALSE(has_text(r.seen(), "depth setpoint refused: range"));
+}
+
+TEST(Vehicle, YawSetpointOutOfRangeIsRefusedAndSaid) {
+  Rig r;
+  bring_up(r, Mode::depth_heading_hold);
+  r.setpoint(1.0f, 0.2f);
+  r.seen();
+  const float inf = std::numeric_limits<float>::infinity();
+  const float pi = 3.14159265f;
+  for (float yaw : {90.0f, -10.0f, 3.01f * pi, -3.01f * pi, inf, -inf, std::numeric_limits<float>::quiet_NaN()}) {
+    r.setpoint(2.0f, yaw);
+    r.run(100);
+    EXPECT_FLOAT_EQ(r.v.yaw_setpoint(), 0.2f) << yaw;
+    EXPECT_FLOAT_EQ(r.v.depth_setpoint(), 1.0f) << yaw;
+    EXPECT_TRUE(has_text(r.seen(), "yaw setpoint refused: range")) << yaw;
+  }
+  r.setpoint(1.0f, 2.5f * pi);  // within +-3 pi: wrapped
+  EXPECT_NEAR(r.v.yaw_setpoint(), 0.5f * pi, 1e-5f);
+  EXPECT_FALSE(has_text(r.seen(), "yaw setpoint refused: range"));
+}
+
+TEST(Vehicle, SetpointInAnotherFrameIsRefused) {
+  Rig r;
+  bring_up(r, Mode::depth_heading_hold);
+  r.setpoint(1.0f, 0.2f);
+  r.seen();
+  mlink::SetPositionTargetLocalNed t = mlink::depth_yaw_target(2.0f, 0.5f, 1, 1, r.now);
+  t.coordinate_frame = 0;  // MAV_FRAME_GLOBAL: z would be an altitude
+  r.send(t);
+  r.run(100);
+  EXPECT_FLOAT_EQ(r.v.depth_setpoint(), 1.0f);
+  EXPECT_FLOAT_EQ(r.v.yaw_setpoint(), 0.2f);
+  EXPECT_TRUE(has_text(r.seen(), "setpoint refused: frame"));
+}
+
+TEST(Vehicle, SticksOutOfRangeAreRefusedAndSaid) {
+  Rig r;
+  bring_up(r, Mode::manual);
+  auto sticks = [&](int16_t x, int16_t z, int16_t rr) {
+    mlink::ManualControl m;
+    m.x = x;
+    m.z = z;
+    m.r = rr;
+    m.target = 1;
+    r.send(m);
+    return r.tick();
+  };
+  const fw::Thrust held = sticks(200, 400, 100);
+  r.seen();
+  struct Axes {
+    int16_t x, z, r;
+  };
+  for (const Axes a : {Axes{1001, 500, 0}, Axes{-1001, 500, 0}, Axes{0, -1, 0}, Axes{0, 1001, 0}, Axes{0, 500, 32000},
+                       Axes{-32768, 500, 0}, Axes{0, -1000, 0}}) {
+    const fw::Thrust u = sticks(a.x, a.z, a.r);
+    EXPECT_EQ(u.vertical, held.vertical) << a.x << " " << a.z << " " << a.r;
+    EXPECT_EQ(u.left, held.left) << a.x << " " << a.z << " " << a.r;
+    EXPECT_EQ(u.right, held.right) << a.x << " " << a.z << " " << a.r;
+    r.run(100);
+    EXPECT_TRUE(has_text(r.seen(), "sticks refused: range")) << a.x << " " << a.z << " " << a.r;
+  }
+  // INT16_MAX is an axis not used: neutral, the others applied.
+  const fw::Thrust u = sticks(32767, 1000, 32767);
+  EXPECT_FLOAT_EQ(u.vertical, -500.0f);
+  EXPECT_FLOAT_EQ(u.left, 0.0f);
+  EXPECT_FLOAT_EQ(u.right, 0.0f);
+  const fw::Thrust edge = sticks(1000, 0, -1000);
+  EXPECT_FLOAT_EQ(edge.vertical, 500.0f);
+  r.run(100);
+  EXPECT_FALSE(has_text(r.seen(), "sticks refused: range"));
+}
+
+TEST(Vehicle, ParamSetOfEveryParameterRefusesNonFiniteAndOutOfRangeAndAnswersTheValueKept) {
+  Rig r;
+  r.seen();
+  const float inf = std::numeric_limits<float>::infinity();
+  for (uint8_t i = 0; i < fw::param_count; ++i) {
+    const fw::ParamInfo p = fw::param_info(i);
+    char name[17] = {};
+    char id[16];
+    fw::param_name(i, id);
+    for (int k = 0; k < 16; ++k) name[k] = id[k];
+    const float kept = r.v.params()[i];
+    const float below = p.min - (std::fabs(p.min) * 1e-3f + 1e-3f), above = p.max + (std::fabs(p.max) * 1e-3f + 1e-3f);
+    for (float v : {std::numeric_limits<float>::quiet_NaN(), inf, -inf, below, above, 1e30f, -1e30f}) {
+      r.param_set(name, v);
+      const Seen s = r.seen();
+      ASSERT_EQ(s.params.size(), 1u) << name << " " << v;
+      EXPECT_EQ(s.params[0].param_index, i) << name;
+      EXPECT_EQ(s.params[0].param_value, kept) << name << " " << v;
+      EXPECT_EQ(r.v.params()[i], kept) << name << " " << v;
+    }
+    if (p.integer) {
+      r.param_set(name, p.min + 0.5f);
+      EXPECT_EQ(r.seen().params.at(0).param_value, kept) << name << ": not whole";
+    }
+  }
+}
+
 }  // namespace
