@@ -72,7 +72,7 @@ static const ParamInfo param_table[param_count] FW_FLASH = {
     {0.0f, -2.0f, 2.0f, 0},        // HV_FF: heave -> yaw feed-forward
     {50.0f, 10.0f, 100.0f, 1},     // CTRL_RATE_HZ
     {10.0f, 1.0f, 50.0f, 1},       // TLM_HZ
-    {1200.0f, 1100.0f, 10000.0f, 1},  // LINK_TMO_MS: the station beats at 1 Hz: neutral 0.2 s after a missed beat
+    {2200.0f, 1100.0f, 10000.0f, 1},  // LINK_TMO_MS: 1 Hz beats; one lost (a bad byte) is no loss, two: neutral 0.2 s later
     {5.0f, 0.2f, 30.0f, 0},        // DEPTH_MAX_M
     {250.0f, 0.0f, 500.0f, 0},     // ASCEND_CMD, units up on the vertical thruster past DEPTH_MAX_M
     {1013.25f, 500.0f, 1200.0f, 0},  // P_SURF_MBAR, pressure at zero depth

@@ -321,6 +321,26 @@ TEST(Vehicle, OneHertzHeartbeatsKeepTheLink) {
   EXPECT_EQ(r.v.mode(), Mode::manual);
 }
 
+TEST(Vehicle, OneLostHeartbeatKeepsTheLinkTwoDoNot) {
+  // A heartbeat lost to a corrupted byte must not disarm: LINK_TMO_MS spans two 1 Hz beats.
+  Rig r;
+  bring_up(r, Mode::manual);
+  r.run(3000);
+  const uint32_t lost = r.next_hb;
+  r.run(lost + 1000 - r.now, false);  // the beat due at `lost` never comes
+  r.next_hb = lost + 1000;            // the next ones do
+  r.run(5000);
+  EXPECT_EQ(r.v.mode(), Mode::manual) << "one lost heartbeat cost the link";
+  EXPECT_FALSE(has_text(r.seen(), "link lost: disarmed"));
+  // The heartbeats stop: disarmed at the first tick 2.2 s after the last, 0.2 s after the second
+  // that failed to come.
+  const uint32_t last = r.next_hb - 1000;
+  while (r.now < last + 2180) r.tick();
+  EXPECT_EQ(r.v.mode(), Mode::manual);
+  while (r.now < last + 2220) r.tick();
+  EXPECT_EQ(r.v.mode(), Mode::disarmed);
+}
+
 TEST(Vehicle, DepthLimitAscendsWithTheOtherLoopAsBefore) {
   Rig r;
   bring_up(r, Mode::depth_heading_hold);
@@ -550,7 +570,7 @@ TEST(Vehicle, ParamRequestReadByIndexOrNameAndSilenceForUnknowns) {
   s = r.seen();
   ASSERT_EQ(s.params.size(), 1u);
   EXPECT_TRUE(mlink::text_equals(s.params[0].param_id, "LINK_TMO_MS"));
-  EXPECT_EQ(s.params[0].param_value, 1200.0f);
+  EXPECT_EQ(s.params[0].param_value, 2200.0f);
   r.param_read("NO_SUCH_PARAM");
   r.param_read("", fw::param_count);  // one past the last
   EXPECT_TRUE(r.seen().params.empty());

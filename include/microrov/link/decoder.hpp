@@ -32,7 +32,8 @@ using MessageLookup = MessageCheck (*)(uint32_t msgid);
 // default) and may split a frame across two USB transfers; the vehicle reads its receive ring
 // once per main-loop pass (a few ms, a telemetry burst at most about 10 ms). 50 ms is three
 // latency timers, and short enough that a heartbeat held behind a bad candidate still comes
-// within the link timeout's slack (LINK_TMO_MS 1200 against 1 Hz heartbeats).
+// within the link timeout's slack (LINK_TMO_MS 2200 against 1 Hz heartbeats: 0.2 s after the
+// second beat).
 constexpr uint16_t frame_gap_ms = 50;
 
 struct DecoderStats {
