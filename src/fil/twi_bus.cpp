@@ -19,7 +19,8 @@ constexpr std::uint8_t twi_vector = 24;  // TWI_vect on the ATmega328P
 // Status codes (datasheet table 22-2, 22-3).
 constexpr std::uint8_t st_start = 0x08, st_rep_start = 0x10, st_mt_sla_ack = 0x18, st_mt_sla_nack = 0x20,
                        st_mt_data_ack = 0x28, st_mt_data_nack = 0x30, st_mr_sla_ack = 0x40, st_mr_sla_nack = 0x48,
-                       st_mr_data_ack = 0x50, st_mr_data_nack = 0x58, st_no_state = 0xF8;
+                       st_arbitration_lost = 0x38, st_mr_data_ack = 0x50, st_mr_data_nack = 0x58,
+                       st_no_state = 0xF8;
 
 void store(avr_t* avr, avr_io_addr_t addr, std::uint8_t v, void*) { avr->data[addr] = v; }
 void twcr_hook(avr_t*, avr_io_addr_t, std::uint8_t v, void* p) { static_cast<TwiBus*>(p)->write_twcr(v); }
@@ -71,9 +72,19 @@ void TwiBus::detach(I2cSlave* s) {
   if (target_ == s) target_ = nullptr;
 }
 
+void TwiBus::set_sda_stuck_low(bool on) {
+  sda_low_ = on;
+  if (on || !start_waiting_) return;
+  start_waiting_ = false;
+  if (!(avr_->data[twcr] & twen)) return;
+  schedule(phase_ != Phase::idle ? st_rep_start : st_start, 1);
+  phase_ = Phase::started;
+}
+
 void TwiBus::reset() {
   if (busy_) avr_cycle_timer_cancel(avr_, &done_hook, this);
   busy_ = false;
+  start_waiting_ = false;
   if (target_) target_->stop();
   target_ = nullptr;
   phase_ = Phase::idle;
@@ -121,6 +132,7 @@ void TwiBus::write_twcr(std::uint8_t v) {
     // Switching the TWI off ends any transfer and resets its state.
     if (busy_) avr_cycle_timer_cancel(avr_, &done_hook, this);
     busy_ = false;
+    start_waiting_ = false;
     stop();
     avr_->data[twsr] = static_cast<std::uint8_t>(st_no_state | (avr_->data[twsr] & 3));
     avr_->data[twcr] = static_cast<std::uint8_t>(v & ~twint);
@@ -142,18 +154,34 @@ void TwiBus::write_twcr(std::uint8_t v) {
     if (!(v & twsta)) return;
   }
   if (v & twsta) {
+    if (sda_low_) {
+      start_waiting_ = true;  // the bus is busy: no START, no TWINT
+      return;
+    }
     const bool repeated = phase_ != Phase::idle;
     phase_ = Phase::started;
     schedule(repeated ? st_rep_start : st_start, 1);
     return;
   }
   const std::uint8_t d = avr_->data[twdr];
+  if (sda_low_ && phase_ != Phase::idle) {
+    if (phase_ == Phase::receive || phase_ == Phase::receive_nack) {
+      avr_->data[twdr] = 0x00;  // every bit reads the low SDA
+      schedule((v & twea) ? st_mr_data_ack : st_mr_data_nack, 9);
+    } else if (d == 0 && phase_ != Phase::started) {
+      schedule(st_mt_data_ack, 9);  // zeros match the low SDA, and so does the ACK bit
+    } else {
+      stop();  // the first 1 bit sent meets a low SDA: the TWI leaves the bus
+      schedule(st_arbitration_lost, 9);
+    }
+    return;
+  }
   switch (phase_) {
     case Phase::started: {
       const bool read = (d & 1) != 0;
       I2cSlave* s = nullptr;
       for (I2cSlave* c : slaves_)
-        if (c->address() == (d >> 1)) s = c;
+        if (c->address() == (d >> 1) && c->responding()) s = c;
       if (target_ && target_ != s) target_->stop();
       target_ = s;
       if (s) {

@@ -27,7 +27,7 @@ using station::FilScenarioResult;
 const std::string firmware = MICROROV_FIL_FIRMWARE_ELF;
 constexpr double duration_s = 60.0;
 // The firmware's link timeout (LINK_TMO_MS's default) and the station's heartbeat period.
-constexpr double link_timeout_s = 1.2;
+constexpr double link_timeout_s = 2.2;
 constexpr double heartbeat_period_s = 1.0;
 
 double rms_difference(const vehicle::Record& a, const vehicle::Record& b, const std::string& col) {
@@ -203,6 +203,15 @@ struct Session {
   }
   station::VehicleState& vehicle() { return gs.vehicle(); }
   double now() const { return gs.now(); }
+  // A frame straight onto the tether, past the station (which stays silent or range-checks).
+  template <typename Msg>
+  void inject(const Msg& m) {
+    std::vector<std::uint8_t> b;
+    test::append(b, raw, m);
+    fil.send(b.data(), b.size());
+  }
+  bool armed() const { return gs.vehicle().heartbeat && gs.vehicle().heartbeat->armed(); }
+  link::Sender raw{255, 190};
   station::FilTransport fil;
   station::Station gs;
 };
@@ -216,26 +225,126 @@ TEST(FirmwareFailsafes, HeartbeatsStopThrustersNeutralSoonAfterTheLinkTimeout) {
   s.gs.manual_control(0, 300, 200);  // down and a yaw differential
   s.run(1.5);
   ASSERT_FALSE(neutral(s.fil.thruster_commands())) << "the sticks should drive the thrusters";
-  // The last heartbeat: from here the link watchdog runs, the station silent.
+  // The last heartbeat: from here the link watchdog runs. The station sends nothing more of its
+  // own, but MANUAL_CONTROL keeps streaming at 10 Hz: only HEARTBEAT keeps the link alive.
   s.gs.heartbeat();
   const double last = s.now();
   s.gs.go_silent(5.0);
-  double neutral_at = -1.0;
+  link::ManualControl sticks;
+  sticks.z = 300;
+  sticks.r = 200;
+  sticks.target = 1;
+  double neutral_at = -1.0, next_sticks = s.now();
   while (s.now() < last + 5.0) {
+    if (s.now() >= next_sticks) {
+      s.inject(sticks);
+      next_sticks += 0.1;
+    }
     s.run(0.01);
     if (neutral_at < 0.0 && neutral(s.fil.thruster_commands())) neutral_at = s.now() - last;
   }
   std::printf("thrusters neutral %.3f s after the last heartbeat\n", neutral_at);
   ASSERT_GE(neutral_at, 0.0) << "thrusters still driven 5 s after the heartbeats stopped";
-  // Neutral at the first control tick past the timeout (20 ms), and within 1 s of the first
-  // heartbeat that failed to come.
+  // Neutral at the first control tick past the timeout (20 ms), and within 0.3 s of the second
+  // heartbeat that failed to come (one lost heartbeat is no loss).
   EXPECT_LE(neutral_at, link_timeout_s + 0.03);
-  EXPECT_LE(neutral_at - heartbeat_period_s, 1.0);
+  EXPECT_LE(neutral_at - 2.0 * heartbeat_period_s, 0.3);
   EXPECT_GE(neutral_at, link_timeout_s - 0.01) << "the failsafe should not trip while heartbeats are due";
   link::Mode m;
   ASSERT_TRUE(s.vehicle().heartbeat && s.vehicle().heartbeat->mode(m));
   EXPECT_EQ(m, link::Mode::disarmed);
   EXPECT_TRUE(s.said("link lost"));
+  // The heartbeats return (the station's own, at 1 Hz) with the sticks still streaming: the
+  // vehicle stays disarmed and neutral until it is told to arm.
+  ASSERT_GE(s.now(), last + 5.0);
+  for (int k = 0; k < 30; ++k) {
+    s.inject(sticks);
+    s.run(0.1);
+    ASSERT_TRUE(neutral(s.fil.thruster_commands())) << k * 0.1 << " s after the heartbeats returned";
+  }
+  EXPECT_FALSE(s.armed());
+  EXPECT_TRUE(s.flag(1u << 9)) << "the link is back";
+  EXPECT_TRUE(s.flag(1u << 1)) << "and the link-lost bit stays until the next arming";
+  s.gs.request_arm(true);
+  s.run(1.2);
+  EXPECT_TRUE(s.armed()) << "an arm command arms it again";
+}
+
+// One corrupted length byte in a heartbeat, with nothing else on the link: the decoder refuses
+// a length longer than HEARTBEAT's at once, and gives up a shorter wrong one after the gap, so
+// the heartbeats after it count and the vehicle stays armed.
+TEST(FirmwareFailsafes, AFlippedLengthByteInAHeartbeatDoesNotCostTheLink) {
+  Session s;
+  s.gs.request_arm(true);
+  s.gs.manual_control(0, 300, 200);
+  s.run(1.0);
+  ASSERT_TRUE(s.armed());
+  ASSERT_FALSE(neutral(s.fil.thruster_commands()));
+  // The station goes quiet; the heartbeats come from here, one bit of the length byte flipped in
+  // every other one (9 -> 8, 11, 13, 1, 25, 41, 73, 137), at 1 Hz.
+  s.gs.go_silent(1e9);
+  link::Heartbeat h;
+  h.type = 6;  // MAV_TYPE_GCS
+  h.system_status = link::mav_state_active;
+  bool stayed_armed = true;
+  for (int bit = 0; bit < 8; ++bit) {
+    for (int good = 0; good < 2; ++good) {
+      std::vector<std::uint8_t> b;
+      test::append(b, s.raw, h);
+      ASSERT_EQ(b[1], 9);
+      if (good == 0) b[1] = static_cast<std::uint8_t>(b[1] ^ (1u << bit));
+      s.fil.send(b.data(), b.size());
+      for (int k = 0; k < 10; ++k) {
+        s.run(0.1);
+        stayed_armed = stayed_armed && !neutral(s.fil.thruster_commands());
+      }
+      ASSERT_TRUE(stayed_armed) << "disarmed after the heartbeat with length bit " << bit << " flipped";
+    }
+  }
+  EXPECT_TRUE(s.armed());
+  EXPECT_FALSE(s.said("link lost"));
+  EXPECT_EQ(s.fil.resets(), 0);
+}
+
+// Absurd commands straight onto the tether (past the station's own checks) are refused by the
+// vehicle: an infinite or 1e30 m depth setpoint leaves the setpoint and the thrust as they were,
+// DO_SET_MODE 5.5 is DENIED, and the vehicle says why.
+TEST(FirmwareFailsafes, AbsurdSetpointsAndModesAreRefusedOnTheImage) {
+  Session s;
+  s.gs.request_arm(true);
+  s.run(0.3);
+  // Held still at 1 m, the depth it is asked to hold: the heave loop has next to nothing to do.
+  s.inject(link::depth_yaw_target(1.0f, 0.1f, 1, 1, 0));
+  s.gs.request_mode(link::Mode::depth_heading_hold);
+  s.run(3.0);
+  ASSERT_EQ(s.vehicle().named.count("depth_sp"), 1u);
+  ASSERT_FLOAT_EQ(s.vehicle().named.at("depth_sp"), 1.0f);
+  const double vertical_before = s.fil.thruster_commands().vertical;
+  for (float z : {std::numeric_limits<float>::infinity(), 1e30f, -1e30f, std::nanf("")}) {
+    s.inject(link::depth_yaw_target(z, 0.1f, 1, 1, 0));
+    s.run(0.5);
+    EXPECT_FLOAT_EQ(s.vehicle().named.at("depth_sp"), 1.0f) << z;
+    EXPECT_NEAR(s.fil.thruster_commands().vertical, vertical_before, 50.0) << z << ": the vertical thruster driven by it";
+  }
+  EXPECT_TRUE(s.said("depth setpoint refused: range"));
+  s.inject(link::depth_yaw_target(1.0f, 90.0f, 1, 1, 0));  // degrees by mistake
+  s.run(0.5);
+  EXPECT_FLOAT_EQ(s.vehicle().named.at("yaw_sp"), 0.1f);
+  EXPECT_TRUE(s.said("yaw setpoint refused: range"));
+  link::CommandLong c;
+  c.command = link::mav_cmd_do_set_mode;
+  c.param[0] = 1.0f;
+  c.param[1] = 5.5f;
+  c.target_system = 1;
+  s.vehicle().ack.reset();
+  s.inject(c);
+  s.run(0.3);
+  ASSERT_TRUE(s.vehicle().ack.has_value());
+  EXPECT_EQ(s.vehicle().ack->result, link::mav_result_denied);
+  link::Mode m;
+  ASSERT_TRUE(s.vehicle().heartbeat && s.vehicle().heartbeat->mode(m));
+  EXPECT_EQ(m, link::Mode::depth_heading_hold);
+  EXPECT_EQ(s.fil.resets(), 0);
 }
 
 TEST(FirmwareFailsafes, CorruptedEepromBootsWithDefaultsAndSaysSo) {

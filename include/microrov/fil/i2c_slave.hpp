@@ -17,6 +17,10 @@ class I2cSlave {
   I2cSlave& operator=(const I2cSlave&) = delete;
 
   std::uint8_t address() const { return address_; }
+  // A fault for the firmware's tests: a chip that does not respond NACKs its address, as an
+  // unpowered, unplugged or latched-up one would. On until switched off.
+  void set_responding(bool on) { responding_ = on; }
+  bool responding() const { return responding_; }
   // Transactions addressed to this chip (START or repeated START with its address).
   std::uint64_t transactions() const { return transactions_; }
 
@@ -41,6 +45,7 @@ class I2cSlave {
   Emulator& emu_;
   std::uint8_t address_;
   std::uint64_t transactions_ = 0;
+  bool responding_ = true;
 };
 
 }  // namespace microrov::fil

@@ -27,8 +27,14 @@ class TwiBus {
   void detach(I2cSlave* s);
   void reset();  // MCU reset: the peripheral's reset state
 
-  // Transfers that found no slave at their address (NACK).
+  // Transfers that found no slave at their address (NACK), or one not responding.
   std::uint64_t nacks() const { return nacks_; }
+
+  // A fault for the firmware's tests: a slave holding SDA low (a stuck bus). The bus is busy: a
+  // START waits for it to be free and sets no TWINT; a byte in flight loses arbitration (status
+  // 0x38) when sent, reads as 0x00 when received. Released, a START still waiting goes out.
+  void set_sda_stuck_low(bool on);
+  bool sda_stuck_low() const { return sda_low_; }
 
   // For the register hooks and the completion timer.
   void write_twcr(std::uint8_t v);
@@ -47,6 +53,8 @@ class TwiBus {
   Phase phase_ = Phase::idle;
   std::uint8_t next_status_ = 0xF8;
   bool busy_ = false;
+  bool sda_low_ = false;
+  bool start_waiting_ = false;  // a START asked for while the bus was stuck
   std::uint64_t nacks_ = 0;
   struct Vector;
   std::unique_ptr<Vector> vector_;
