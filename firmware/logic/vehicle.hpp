@@ -372,11 +372,13 @@ inline void Vehicle::on_frame(const link::Frame& f, uint32_t now_ms) {
       // A setpoint out of range refuses the message, with a STATUSTEXT, rather than being
       // clamped: a depth of 1e30 m or +inf would become the depth limit (full thrust down), a
       // yaw in degrees a wrong heading. Depth in [0, DEPTH_MAX_M], yaw within +-3 pi (wrapped
-      // then); NaN fails every comparison. Only MAV_FRAME_LOCAL_NED says what z and yaw are.
+      // then). NaN is a field not given (MAVLink's "unchanged"; the station sends it for the
+      // setpoint a mission step leaves alone), like its type_mask bit. Only MAV_FRAME_LOCAL_NED
+      // says what z and yaw are.
       const uint16_t mask = rd.u16(offsetof(Target, type_mask));
-      const bool use_z = (mask & link::position_target_z_ignore) == 0;
-      const bool use_yaw = (mask & link::position_target_yaw_ignore) == 0;
       const float z = rd.f32(offsetof(Target, z)), yaw = rd.f32(offsetof(Target, yaw));
+      const bool use_z = (mask & link::position_target_z_ignore) == 0 && z == z;  // NaN compares unequal
+      const bool use_yaw = (mask & link::position_target_yaw_ignore) == 0 && yaw == yaw;
       Text refused = text_count;
       if (rd.u8(offsetof(Target, coordinate_frame)) != link::mav_frame_local_ned)
         refused = t_setpoint_frame;

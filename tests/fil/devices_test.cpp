@@ -15,6 +15,7 @@
 #include "microrov/fil/rig.hpp"
 #include "microrov/vehicle/config.hpp"
 #include "microrov/fil/thruster_outputs.hpp"
+#include "microrov/fil/twi_bus.hpp"
 #include "microrov/fil/uart_bridge.hpp"
 
 namespace microrov::fil {
@@ -130,6 +131,49 @@ TEST(I2cDevices, GyroFollowsTheRateAndSaturates) {
   }
   EXPECT_EQ(mpu.gyro_z_counts(-10.0), -32768);
   EXPECT_EQ(mpu.gyro_z_counts(1.0), 7506);
+}
+
+// The faults the firmware's tests inject: a chip that stops answering NACKs its address (the
+// probe then reads the bus's idle 0xFF), and SDA held low lets no START through until released.
+TEST(I2cDevices, AChipThatStopsAnsweringIsNackedAndAStuckBusHoldsTheStart) {
+  Emulator emu(probe("twi"));
+  Ms5837 ms(emu);
+  Mpu6050 mpu(emu);
+  UartBridge uart(emu);
+  std::vector<std::uint8_t> rx;
+  TwiReport r;
+  auto next_report = [&](double timeout_s) {
+    rx.clear();
+    uart.receive();
+    return test::run_until(emu, timeout_s, [&] {
+      const std::vector<std::uint8_t> b = uart.receive();
+      rx.insert(rx.end(), b.begin(), b.end());
+      return parse_report(rx, r);
+    });
+  };
+  ASSERT_TRUE(next_report(0.2));
+  EXPECT_EQ(r.prom[1], ms.prom()[1]);
+  ms.set_responding(false);
+  const std::uint64_t nacks = emu.twi().nacks();
+  ASSERT_TRUE(next_report(0.2));
+  ASSERT_TRUE(next_report(0.2));  // a whole report with the chip silent
+  for (std::uint16_t w : r.prom) EXPECT_EQ(w, 0xFFFF);
+  EXPECT_EQ(r.who_am_i, 0x68) << "the other chip on the bus still answers";
+  EXPECT_GT(emu.twi().nacks(), nacks + 7);
+  ms.set_responding(true);
+  ASSERT_TRUE(next_report(0.2));
+  ASSERT_TRUE(next_report(0.2));
+  EXPECT_EQ(r.prom[1], ms.prom()[1]);
+
+  emu.twi().set_sda_stuck_low(true);
+  EXPECT_TRUE(emu.twi().sda_stuck_low());
+  next_report(0.05);  // a report under way may still finish
+  EXPECT_FALSE(next_report(0.1)) << "a report with SDA held low";
+  emu.twi().set_sda_stuck_low(false);
+  ASSERT_TRUE(next_report(0.2));
+  ASSERT_TRUE(next_report(0.2));
+  EXPECT_EQ(r.prom[1], ms.prom()[1]);
+  EXPECT_EQ(r.who_am_i, 0x68);
 }
 
 // Sends one probe_pwm packet and waits for its answer.

@@ -11,7 +11,14 @@
 
 namespace microrov::fil::test {
 
-inline std::string probe(const std::string& name) { return std::string(MICROROV_FIL_PROBE_DIR) + "/probe_" + name + ".elf"; }
+// Appended in place: GCC 12's -Warray-bounds misreads the inlined chain of operator+ at -O3.
+inline std::string probe(const std::string& name) {
+  std::string path = MICROROV_FIL_PROBE_DIR;
+  path += "/probe_";
+  path += name;
+  path += ".elf";
+  return path;
+}
 
 // Runs 0.1 ms at a time until done() or timeout_s of emulated time; returns done().
 template <typename Done>

@@ -750,7 +750,7 @@ TEST(Vehicle, DepthSetpointOutOfRangeIsRefusedAndSaid) {
   r.seen();
   const float inf = std::numeric_limits<float>::infinity();
   const float max = r.v.params()[fw::p_depth_max_m];
-  for (float z : {inf, -inf, 1e30f, -1e30f, std::numeric_limits<float>::quiet_NaN(), -0.01f, max + 0.01f}) {
+  for (float z : {inf, -inf, 1e30f, -1e30f, -0.01f, max + 0.01f}) {
     r.setpoint(z, 0.4f);
     r.run(100);
     EXPECT_FLOAT_EQ(r.v.depth_setpoint(), 1.5f) << z;
@@ -764,6 +764,11 @@ TEST(Vehicle, DepthSetpointOutOfRangeIsRefusedAndSaid) {
     EXPECT_FLOAT_EQ(r.v.depth_setpoint(), z);
   }
   EXPECT_FALSE(has_text(r.seen(), "depth setpoint refused: range"));
+  // NaN is a depth not given (the station's "leave it"): the yaw applies, the depth stays.
+  r.setpoint(std::numeric_limits<float>::quiet_NaN(), 0.6f);
+  EXPECT_FLOAT_EQ(r.v.depth_setpoint(), max);
+  EXPECT_FLOAT_EQ(r.v.yaw_setpoint(), 0.6f);
+  EXPECT_FALSE(has_text(r.seen(), "depth setpoint refused: range"));
 }
 
 TEST(Vehicle, YawSetpointOutOfRangeIsRefusedAndSaid) {
@@ -773,7 +778,7 @@ TEST(Vehicle, YawSetpointOutOfRangeIsRefusedAndSaid) {
   r.seen();
   const float inf = std::numeric_limits<float>::infinity();
   const float pi = 3.14159265f;
-  for (float yaw : {90.0f, -10.0f, 3.01f * pi, -3.01f * pi, inf, -inf, std::numeric_limits<float>::quiet_NaN()}) {
+  for (float yaw : {90.0f, -10.0f, 3.01f * pi, -3.01f * pi, inf, -inf}) {
     r.setpoint(2.0f, yaw);
     r.run(100);
     EXPECT_FLOAT_EQ(r.v.yaw_setpoint(), 0.2f) << yaw;
@@ -781,6 +786,10 @@ TEST(Vehicle, YawSetpointOutOfRangeIsRefusedAndSaid) {
     EXPECT_TRUE(has_text(r.seen(), "yaw setpoint refused: range")) << yaw;
   }
   r.setpoint(1.0f, 2.5f * pi);  // within +-3 pi: wrapped
+  EXPECT_NEAR(r.v.yaw_setpoint(), 0.5f * pi, 1e-5f);
+  EXPECT_FALSE(has_text(r.seen(), "yaw setpoint refused: range"));
+  r.setpoint(1.7f, std::numeric_limits<float>::quiet_NaN());  // a yaw not given
+  EXPECT_FLOAT_EQ(r.v.depth_setpoint(), 1.7f);
   EXPECT_NEAR(r.v.yaw_setpoint(), 0.5f * pi, 1e-5f);
   EXPECT_FALSE(has_text(r.seen(), "yaw setpoint refused: range"));
 }
