@@ -314,6 +314,10 @@ TYPED_TEST(MessageRoundTrip, LengthsAndIdsAreConsistent) {
   using Msg = TypeParam;
   EXPECT_GE(Msg::length, Msg::base_length);
   EXPECT_EQ(link::crc_extra_of(Msg::id), Msg::crc_extra);
+  // The decoder's lookup gives each message its own CRC_EXTRA and longest wire payload.
+  EXPECT_EQ(link::message_check_of(Msg::id).crc_extra, Msg::crc_extra);
+  EXPECT_EQ(link::message_check_of(Msg::id).max_length, Msg::max_length);
+  EXPECT_GE(Msg::max_length, Msg::length);
   EXPECT_EQ(link::frame_capacity<Msg>(), link::header_len + Msg::length + link::checksum_len);
 }
 
