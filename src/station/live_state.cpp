@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <vector>
 
 #include "finite_or_null.hpp"
 #include "microrov/link/vehicle_flags.hpp"
@@ -40,7 +41,7 @@ void LiveState::update(const Station& st, const MissionStatus& mission, const st
       series_.push_back({t, v.position->z, named("depth_sp"), v.attitude->yaw, named("yaw_sp"), named("u_heave"), named("u_yaw"),
                          v.turbidity_ntu ? static_cast<double>(*v.turbidity_ntu) : std::nan(""),
                          v.track ? v.track->north_m : std::nan(""), v.track ? v.track->east_m : std::nan("")});
-      while (!series_.empty() && series_.front()[0] < t - window_s_) series_.pop_front();
+      while (!series_.empty() && (series_.front()[0] < t - window_s_ || series_.size() > max_series_rows)) series_.pop_front();
       last_t_ = t;
     }
   }
@@ -145,9 +146,16 @@ nlohmann::json LiveState::queue_command(const nlohmann::json& c) {
   } else if (a != "arm" && a != "disarm") {
     return no("unknown action '" + a + "'");
   }
+  // Only the keys the action has go on: whatever else a request carries is neither kept nor logged.
+  const std::map<std::string, std::vector<const char*>> keys = {
+      {"mode", {"mode"}}, {"setpoint", {"depth", "yaw"}}, {"param", {"name", "value"}}, {"mission", {"run"}}};
+  nlohmann::json q = {{"action", a}};
+  if (keys.count(a))
+    for (const char* k : keys.at(a))
+      if (c.contains(k) && (a != "setpoint" || is_number(c, k))) q[k] = c[k];
   const std::lock_guard<std::mutex> lock(m_);
   if (commands_.size() > 100) return no("too many commands queued");
-  commands_.push_back(c);
+  commands_.push_back(std::move(q));
   return {{"ok", true}, {"message", a + " sent"}};
 }
 

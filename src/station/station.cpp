@@ -2,11 +2,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <thread>
 
 #include "microrov/io/atomic_file.hpp"
 #include "microrov/link/vehicle_flags.hpp"
 #include "microrov/station/telemetry_log.hpp"
+#include "microrov/station/vehicle_text.hpp"
 #include "microrov/vehicle/record.hpp"
 
 namespace microrov::station {
@@ -15,11 +17,21 @@ namespace {
 constexpr std::uint8_t vehicle_sysid = 1, vehicle_compid = 1;
 constexpr std::uint8_t mav_type_gcs = 6, mav_autopilot_invalid = 8;
 
+// A text field of a vehicle's message, made printable.
 template <std::size_t N>
 std::string text_of(const char (&s)[N]) {
   char buf[N + 1];
   const std::size_t n = link::copy_text(buf, sizeof buf, s);
-  return std::string(buf, n);
+  return printable_text(std::string_view(buf, n));
+}
+
+// Cut at max_event_chars (never inside a UTF-8 sequence), saying how much was cut.
+std::string bounded_text(const std::string& s, std::uint64_t& cut) {
+  if (s.size() <= max_event_chars) return s;
+  std::size_t n = max_event_chars;
+  while (n > 0 && (static_cast<unsigned char>(s[n]) & 0xC0) == 0x80) --n;
+  ++cut;
+  return s.substr(0, n) + " [" + std::to_string(s.size() - n) + " bytes cut]";
 }
 
 bool same_float(float a, float b) { return a == b || std::abs(a - b) <= 1e-6f * std::max(1.0f, std::abs(b)); }
@@ -118,10 +130,18 @@ void Station::on_frame(const link::Frame& f) {
     v_.servo = servo;
   } else if (link::decode(f, nv)) {
     const std::string name = text_of(nv.name);
+    if (v_.named.size() >= max_named_values && v_.named.count(name) == 0) {
+      ++drops_.named_values;
+      return;
+    }
     v_.named[name] = nv.value;
     if (name == "turb") turbidity_since_position_ = true;
   } else if (link::decode(f, pv)) {
     const std::string id = text_of(pv.param_id);
+    if (v_.params.size() >= max_params && v_.params.count(id) == 0) {
+      ++drops_.params;
+      return;
+    }
     v_.params[id] = pv.param_value;
     v_.param_count = pv.param_count;
     note_reply("param " + id);
@@ -131,6 +151,11 @@ void Station::on_frame(const link::Frame& f) {
     v_.ack = ack;
   } else if (link::decode(f, st)) {
     const std::string text = text_of(st.text);
+    if (v_.statustext.size() >= 2 * max_statustexts) {  // by halves: amortised O(1) per text
+      const std::size_t old = v_.statustext.size() - max_statustexts + 1;
+      v_.statustext.erase(v_.statustext.begin(), v_.statustext.begin() + static_cast<std::ptrdiff_t>(old));
+      drops_.statustexts += old;
+    }
     v_.statustext.push_back(text);
     event("vehicle: " + text);
   }
@@ -163,12 +188,25 @@ void Station::on_position() {
 }
 
 void Station::event(const std::string& what) {
-  events_.push_back(what);
-  if (log_) log_->event(now(), what);
+  const std::string text = bounded_text(what, drops_.events_cut);
+  if (events_.size() >= max_pending_events) {
+    events_.pop_front();
+    ++drops_.events_untaken;
+  }
+  events_.push_back(text);
+  log_event(text);
 }
 
-void Station::annotate(const std::string& what) {
-  if (log_) log_->event(now(), what);
+void Station::annotate(const std::string& what) { log_event(bounded_text(what, drops_.events_cut)); }
+
+void Station::log_event(const std::string& what) {
+  if (!log_) return;
+  if (logged_events_ >= max_logged_events) {
+    ++drops_.events_unlogged;
+    return;
+  }
+  ++logged_events_;
+  log_->event(now(), what);
 }
 
 void Station::note_request(const std::string& key) { pending_[key] = now(); }
@@ -185,13 +223,13 @@ void Station::note_reply(const std::string& key) {
 
 void Station::run_for(double seconds) {
   const double end = now() + seconds;
-  while (now() < end) step();
+  while (now() < end && !interrupted()) step();
 }
 
 bool Station::run_until(const std::function<bool()>& done, double timeout_s) {
   const double end = now() + timeout_s;
   while (!done()) {
-    if (now() >= end) return false;
+    if (now() >= end || interrupted()) return false;
     step();
   }
   return true;
@@ -320,6 +358,7 @@ LinkReport Station::link() const {
   r.crc_errors = decoder_.stats().crc_errors;
   r.bytes_dropped = decoder_.stats().bytes_dropped;
   r.sent = sent_;
+  r.bytes_unsent = t_.bytes_unsent();
   r.latency_samples = latency_n_;
   r.latency_mean_ms = latency_n_ ? latency_sum_ms_ / static_cast<double>(latency_n_) : 0.0;
   r.latency_max_ms = latency_max_ms_;
@@ -329,8 +368,8 @@ LinkReport Station::link() const {
 }
 
 std::vector<std::string> Station::take_events() {
-  std::vector<std::string> e;
-  e.swap(events_);
+  std::vector<std::string> e(std::make_move_iterator(events_.begin()), std::make_move_iterator(events_.end()));
+  events_.clear();
   return e;
 }
 

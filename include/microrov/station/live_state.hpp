@@ -45,6 +45,8 @@ class LiveState {
   std::deque<nlohmann::json> commands_;
   // Series (loop thread only until copied into the snapshot).
   double window_s_;
+  // 60 s at 10 Hz five times over: a vehicle that floods LOCAL_POSITION_NED cannot grow it further.
+  static constexpr std::size_t max_series_rows = 3000;
   // t, depth, depth_sp, yaw, yaw_sp, u_heave, u_yaw, turbidity, north, east
   using Row = std::array<double, 10>;
   std::deque<Row> series_;

@@ -4,6 +4,7 @@
 // pace a simulated vehicle to real time when asked).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <deque>
 #include <functional>
@@ -52,7 +53,7 @@ struct VehicleState {
   std::map<std::string, float> params;  // PARAM_VALUE by id
   std::uint16_t param_count = 0;        // as the vehicle reports it
   std::optional<link::CommandAck> ack;  // the latest COMMAND_ACK
-  std::vector<std::string> statustext;
+  std::vector<std::string> statustext;  // printable (vehicle_text.hpp); at least the latest max_statustexts
   // Updated with each LOCAL_POSITION_NED: the turbidity that came since the previous one (none
   // when the vehicle sent none: a rail, a sensor not fitted), and the dead-reckoned track (once
   // SERVO_OUTPUT_RAW has shown the thrusters).
@@ -63,12 +64,34 @@ struct VehicleState {
   std::optional<link::Mode> mode() const;
 };
 
+// What a station keeps of what the vehicle (or the dashboard) sends, whatever it sends: enough
+// for any real vehicle many times over, and a bound on memory and on the log's sidecar for a
+// hostile or broken one. What goes over is dropped and counted (StationDrops); the tlog still
+// has every frame.
+constexpr std::size_t max_event_chars = 240;      // longer event texts are cut, with a marker
+constexpr std::size_t max_logged_events = 10000;  // events in the log's sidecar per run
+constexpr std::size_t max_pending_events = 1000;  // events waiting for take_events()
+constexpr std::size_t max_statustexts = 1000;     // VehicleState::statustext, the latest kept
+constexpr std::size_t max_named_values = 64;      // distinct NAMED_VALUE_FLOAT names
+constexpr std::size_t max_params = 1024;          // distinct parameter ids
+
+struct StationDrops {
+  std::uint64_t events_cut = 0;        // event texts cut at max_event_chars
+  std::uint64_t events_unlogged = 0;   // events past max_logged_events, not in the sidecar
+  std::uint64_t events_untaken = 0;    // events dropped while nobody called take_events()
+  std::uint64_t statustexts = 0;       // old STATUSTEXTs dropped from VehicleState::statustext
+  std::uint64_t named_values = 0;      // NAMED_VALUE_FLOATs with a name past max_named_values
+  std::uint64_t params = 0;            // PARAM_VALUEs with an id past max_params
+  std::uint64_t total() const { return events_cut + events_unlogged + events_untaken + statustexts + named_values + params; }
+};
+
 struct LinkReport {
   std::uint64_t frames = 0;         // accepted from the vehicle
   std::uint64_t lost = 0;           // missing by the vehicle's sequence numbers
   std::uint64_t crc_errors = 0;
   std::uint64_t bytes_dropped = 0;  // noise, bad frames, unknown ids
   std::uint64_t sent = 0;           // frames the station sent
+  std::uint64_t bytes_unsent = 0;   // dropped because the link had no room (Transport::bytes_unsent)
   double latency_mean_ms = 0.0;     // request -> reply (COMMAND_ACK, PARAM_VALUE), link time
   double latency_max_ms = 0.0;
   std::uint64_t latency_samples = 0;
@@ -119,11 +142,17 @@ class Station {
   void go_silent(double seconds) { silent_until_ = now() + seconds; }
 
   void set_log(TelemetryLog* log) { log_ = log; }
-  // An event in the log's sidecar (a mission's legs and levels), at the link time now.
+  // An event in the log's sidecar (a mission's legs and levels, the dashboard's commands), at
+  // the link time now; cut at max_event_chars, and at most max_logged_events per run.
   void annotate(const std::string& what);
   const VehicleState& vehicle() const { return v_; }
   VehicleState& vehicle() { return v_; }
   LinkReport link() const;
+  const StationDrops& drops() const { return drops_; }
+  // While *flag is true, run_for, run_until and the confirming helpers return at once (a
+  // SIGINT or SIGTERM handler sets it): nothing the station waits for outlasts a stop request.
+  void set_interrupt(const std::atomic<bool>* flag) { interrupt_ = flag; }
+  bool interrupted() const { return interrupt_ && interrupt_->load(); }
   Transport& transport() { return t_; }
   const Transport& transport() const { return t_; }
   // Events since the last call (each also in the log): "link up", "link lost", "link back",
@@ -143,6 +172,7 @@ class Station {
   void on_frame(const link::Frame& f);
   void on_position();  // turbidity status and dead reckoning at each LOCAL_POSITION_NED
   void event(const std::string& what);  // for take_events() and the log
+  void log_event(const std::string& what);  // the log's sidecar, bounded
   void pace();
   void note_request(const std::string& key);
   void note_reply(const std::string& key);
@@ -156,7 +186,10 @@ class Station {
   TelemetryLog* log_ = nullptr;
   std::function<void(const std::uint8_t*, std::size_t)> forward_;
   std::function<void()> on_step_;
-  std::vector<std::string> events_;
+  std::deque<std::string> events_;
+  StationDrops drops_;
+  std::size_t logged_events_ = 0;
+  const std::atomic<bool>* interrupt_ = nullptr;
   std::map<std::uint16_t, std::uint8_t> last_ack_;  // command -> MAV_RESULT
   std::map<std::string, double> pending_;  // "cmd 400", "param HV_KP" -> time sent
   double next_heartbeat_ = 0.0;
