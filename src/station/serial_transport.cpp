@@ -64,21 +64,36 @@ void SerialTransport::open_port() {
 void SerialTransport::close_port() {
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
+  unsent_ += queue_.size();  // for a vehicle that is gone; a reopened port starts clean
+  queue_.clear();
+}
+
+void SerialTransport::flush() {
+  std::size_t done = 0;
+  while (fd_ >= 0 && done < queue_.size()) {
+    const ssize_t w = ::write(fd_, queue_.data() + done, queue_.size() - done);
+    if (w > 0) {
+      done += static_cast<std::size_t>(w);
+    } else if (w < 0 && errno == EINTR) {
+      continue;
+    } else if (w < 0 && errno == EAGAIN) {
+      break;  // no room now: the rest waits for the next send or advance
+    } else {
+      queue_.erase(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(done));
+      close_port();  // the port went away: advance() reopens it
+      return;
+    }
+  }
+  queue_.erase(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(done));
 }
 
 void SerialTransport::send(const std::uint8_t* data, std::size_t n) {
-  std::size_t done = 0;
-  while (fd_ >= 0 && done < n) {
-    const ssize_t w = ::write(fd_, data + done, n - done);
-    if (w > 0) {
-      done += static_cast<std::size_t>(w);
-    } else if (w < 0 && (errno == EAGAIN || errno == EINTR)) {
-      pollfd p{fd_, POLLOUT, 0};
-      ::poll(&p, 1, 10);
-    } else {
-      close_port();  // the port went away: advance() reopens it
-    }
+  if (fd_ < 0 || queue_.size() + n > queue_limit) {
+    unsent_ += n;
+    return;
   }
+  queue_.insert(queue_.end(), data, data + n);
+  flush();
 }
 
 std::vector<std::uint8_t> SerialTransport::advance(double dt_s) {
@@ -99,6 +114,7 @@ std::vector<std::uint8_t> SerialTransport::advance(double dt_s) {
       return out;
     }
   }
+  flush();
   for (;;) {
     std::uint8_t buf[4096];
     const ssize_t r = ::read(fd_, buf, sizeof buf);

@@ -18,7 +18,10 @@ class Transport {
  public:
   virtual ~Transport() = default;
 
+  // Never waits for the far end: what cannot be sent now is queued or, past the transport's
+  // limit, dropped whole (a frame is never cut) and counted in bytes_unsent().
   virtual void send(const std::uint8_t* data, std::size_t n) = 0;
+  virtual std::uint64_t bytes_unsent() const { return 0; }
   // Lets up to dt_s seconds of the link's time pass and returns the bytes received meanwhile.
   // A serial port waits for them (at most dt_s); a simulated vehicle is stepped by dt_s.
   virtual std::vector<std::uint8_t> advance(double dt_s) = 0;
