@@ -35,16 +35,24 @@ struct StationArgs {
   double speed = -1.0, duration = 0.0, depth = 0.5;
   std::uint64_t seed = 1;
   std::vector<std::string> gains;
-  std::string save_params, udp, http, token, assets;
+  std::string save_params, udp, udp_accept = "target", http, token, assets;
   std::string config, survey;
   bool json = false, quiet = false;
 };
 
-nlohmann::json link_json(const station::LinkReport& l) {
-  return {{"frames", l.frames},           {"lost", l.lost},
-          {"crc_errors", l.crc_errors},   {"bytes_dropped", l.bytes_dropped},
-          {"sent", l.sent},               {"latency_ms", {{"mean", l.latency_mean_ms}, {"max", l.latency_max_ms}, {"samples", l.latency_samples}}},
-          {"link_losses", l.link_losses}, {"connected", l.connected}};
+nlohmann::json link_json(const station::LinkReport& l, const station::UdpRelay* relay) {
+  nlohmann::json j = {{"frames", l.frames},           {"lost", l.lost},
+                      {"crc_errors", l.crc_errors},   {"bytes_dropped", l.bytes_dropped},
+                      {"sent", l.sent},               {"bytes_unsent", l.bytes_unsent},
+                      {"latency_ms", {{"mean", l.latency_mean_ms}, {"max", l.latency_max_ms}, {"samples", l.latency_samples}}},
+                      {"link_losses", l.link_losses}, {"connected", l.connected}};
+  if (relay) j["udp"] = {{"peer", relay->peer()}, {"sent", relay->sent()}, {"refused", relay->refused()}};
+  return j;
+}
+
+nlohmann::json drops_json(const station::StationDrops& d) {
+  return {{"events_cut", d.events_cut},       {"events_unlogged", d.events_unlogged}, {"events_untaken", d.events_untaken},
+          {"statustexts", d.statustexts},     {"named_values", d.named_values},       {"params", d.params}};
 }
 
 void run(const StationArgs& a) {
@@ -117,7 +125,13 @@ void run(const StationArgs& a) {
   std::unique_ptr<station::TelemetryLog> log;
   std::unique_ptr<station::UdpRelay> relay;
   if (!a.udp.empty()) {
-    relay = std::make_unique<station::UdpRelay>(a.udp);  // std::invalid_argument: exit 2
+    if (a.udp_accept != "target" && a.udp_accept != "first")
+      throw InputError("--udp-accept: '" + a.udp_accept + "': expected target or first");
+    try {
+      relay = std::make_unique<station::UdpRelay>(a.udp, a.udp_accept == "first" ? station::UdpAccept::first : station::UdpAccept::target);
+    } catch (const std::runtime_error& e) {
+      throw InputError(e.what());
+    }  // std::invalid_argument: exit 2 too
     st.set_forward([&](const std::uint8_t* f, std::size_t n) { relay->send(f, n); });
   }
   station::LiveState live;
@@ -151,6 +165,7 @@ void run(const StationArgs& a) {
   stop_requested = false;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  st.set_interrupt(&stop_requested);  // no wait of the station's outlasts a signal
   auto say = [&](const std::string& s) {
     if (!a.quiet) fmt::print(stderr, "[{:8.2f} s] {}\n", st.now(), s);
   };
@@ -169,13 +184,15 @@ void run(const StationArgs& a) {
         if (c.at("run").get<bool>()) mission_requested = status.state != "running";
         else mission_stop = true;
       } else {
-        log->event(st.now(), station::apply_command(st, c));
+        st.annotate(station::apply_command(st, c));
       }
     }
     live.update(st, status, events);
   });
   say(fmt::format("station on {}; logging to {}", t->describe(), log->csv_path()));
-  if (relay) say(fmt::format("relaying the vehicle's MAVLink to udp:{} (answers come back from port {})", relay->target(), relay->local_port()));
+  if (relay)
+    say(fmt::format("relaying the vehicle's MAVLink to udp:{} from {}; commands accepted only from {}", relay->target(),
+                    relay->local_address(), relay->peer()));
   if (dash) say("dashboard at " + dash->url());
 
   std::string failure;
@@ -238,7 +255,8 @@ void run(const StationArgs& a) {
                          {"mission", a.mission},
                          {"completed", completed && failure.empty()},
                          {"failure", failure},
-                         {"link", link_json(lr)},
+                         {"link", link_json(lr, relay.get())},
+                         {"dropped", drops_json(st.drops())},
                          {"duration_s", st.now()}};
   if (auto* fil = dynamic_cast<station::FilTransport*>(t.get())) {
     const fil::CycleStats c = fil->control_step_cycles();
@@ -260,6 +278,14 @@ void run(const StationArgs& a) {
     fmt::print("link: {} frames received, {} lost, {} CRC errors, {} bytes dropped, {} sent; latency {:.1f} ms mean, {:.1f} ms max ({} replies); {} link losses\n",
                lr.frames, lr.lost, lr.crc_errors, lr.bytes_dropped, lr.sent, lr.latency_mean_ms, lr.latency_max_ms,
                lr.latency_samples, lr.link_losses);
+    if (lr.bytes_unsent > 0) fmt::print("link: {} bytes not sent: the vehicle's end was not reading\n", lr.bytes_unsent);
+    if (relay) fmt::print("udp: {} frames relayed to {}, {} datagrams refused from other senders\n", relay->sent(), relay->peer(), relay->refused());
+    if (st.drops().total() > 0) {
+      const station::StationDrops& d = st.drops();
+      fmt::print("bounds: {} event texts cut, {} events not in the sidecar, {} STATUSTEXTs and {} NAMED_VALUE_FLOAT names and {} parameters "
+                 "not kept (the tlog has every frame)\n",
+                 d.events_cut, d.events_unlogged + d.events_untaken, d.statustexts, d.named_values, d.params);
+    }
     fmt::print("log: {} ({} rows), {}\n", log->csv_path(), log->rows(), log->tlog_path());
     if (written.contains("firmware")) {
       const nlohmann::json& c = written["firmware"]["control_step_cycles"];
@@ -290,7 +316,11 @@ void add_station(CLI::App& app) {
                   "--sim/--fil: 1 real time, 0 as fast as possible (default: 0 with --mission or --duration, else 1)");
   sub->add_option("--seed", a->seed, "--sim/--fil: seed of the sensor noise")->default_val(1);
   sub->add_option("--depth", a->depth, "--sim/--fil: depth where the vehicle starts, m")->default_val(0.5);
-  sub->add_option("--udp", a->udp, "Relay the vehicle's MAVLink to [HOST:]PORT for QGroundControl or MAVProxy (e.g. 14550)");
+  sub->add_option("--udp", a->udp,
+                  "Relay the vehicle's MAVLink to [HOST:]PORT for QGroundControl or MAVProxy (e.g. 14550); only that peer may answer");
+  sub->add_option("--udp-accept", a->udp_accept,
+                  "--udp: whose datagrams reach the vehicle: target (HOST:PORT only) or first (the first sender from HOST, any port)")
+      ->default_val("target");
   sub->add_option("--http", a->http, "Serve the live dashboard on [HOST:]PORT (e.g. 127.0.0.1:8080; another host needs --token)");
   sub->add_option("--token", a->token, "--http: every request must carry this token (the URL printed has it)");
   sub->add_option("--assets", a->assets, "--http: the page's directory (default: the one this build installed)");
