@@ -46,6 +46,10 @@ Dashboard::Dashboard(DashboardOptions opt, Snapshot snapshot, Command command) {
   if (opt.token.empty() && !is_loopback(opt.host))
     throw std::invalid_argument("dashboard: host " + opt.host +
                                 " is not a loopback address; serving beyond this computer needs a token");
+  if (!(opt.request_timeout_s >= 0.1 && opt.request_timeout_s <= 600.0))
+    throw std::invalid_argument("dashboard: the request timeout must be 0.1 .. 600 s");
+  if (opt.connections_per_client < 1 || opt.connections_per_client > 1000)
+    throw std::invalid_argument("dashboard: connections per client must be 1 .. 1000");
   if (!snapshot || !command) throw std::invalid_argument("dashboard: snapshot and command handlers are required");
   const std::filesystem::path index = std::filesystem::path(opt.assets_dir) / "index.html";
   std::error_code ec;

@@ -21,6 +21,7 @@
 #include <thread>
 
 #include "dashboard_address.hpp"
+#include "dashboard_guard.hpp"
 #include "dashboard_server.hpp"
 
 namespace microrov::station {
@@ -118,13 +119,19 @@ void reply_error(httplib::Response& res, int status, const std::string& message)
 
 }  // namespace
 
+// A command is under 200 bytes: a body of more is refused (413) before it is read.
+constexpr std::size_t max_request_body = 4096;
+// Enough for a browser's six parallel requests from each of a few clients, with the slow ones
+// bounded by the request time.
+constexpr int worker_threads = 32;
+
 struct HttpDashboard final : DashboardServer {
   DashboardOptions opt;
   Dashboard::Snapshot snapshot;
   Dashboard::Command command;
   std::filesystem::path assets_dir;
   std::mutex calls;  // snapshot() and command() one at a time
-  httplib::Server server;
+  GuardedServer server;
   std::thread thread;
   std::atomic<bool> listen_returned{false};
   int bound_port = 0;
@@ -132,7 +139,12 @@ struct HttpDashboard final : DashboardServer {
   int port() const override { return bound_port; }
 
   HttpDashboard(DashboardOptions o, Dashboard::Snapshot s, Dashboard::Command c)
-      : opt(std::move(o)), snapshot(std::move(s)), command(std::move(c)), assets_dir(opt.assets_dir) {}
+      : opt(std::move(o)),
+        snapshot(std::move(s)),
+        command(std::move(c)),
+        assets_dir(opt.assets_dir),
+        server(std::chrono::milliseconds(static_cast<long long>(opt.request_timeout_s * 1000.0)), opt.connections_per_client,
+               worker_threads) {}
 
   ~HttpDashboard() override {
     server.stop();
@@ -165,10 +177,12 @@ struct HttpDashboard final : DashboardServer {
       return httplib::Server::HandlerResponse::Handled;
     }
     // Without a token, only pages served under a loopback name: a web site whose name an
-    // attacker points at 127.0.0.1 (DNS rebinding) must not reach the vehicle.
-    if (req.has_header("Host") && !is_loopback(host_of(req.get_header_value("Host")))) {
+    // attacker points at 127.0.0.1 (DNS rebinding) must not reach the vehicle. Exactly one Host
+    // header naming a loopback host: none, an empty one or two (which a proxy and this server
+    // could read differently) are refused alike.
+    if (req.get_header_value_count("Host") != 1 || !is_loopback(host_of(req.get_header_value("Host")))) {
       res.status = 403;
-      res.set_content("403 forbidden: without a token the dashboard answers only to a loopback host name\n",
+      res.set_content("403 forbidden: without a token the dashboard answers only to one Host header with a loopback name\n",
                       "text/plain; charset=utf-8");
       return httplib::Server::HandlerResponse::Handled;
     }
@@ -291,8 +305,7 @@ extern "C" DashboardServer* microrov_dashboard_open(const DashboardOptions& opt,
   auto server = std::make_unique<HttpDashboard>(opt, std::move(snapshot), std::move(command));
   HttpDashboard& d = *server;
   d.routes();
-  d.server.set_payload_max_length(64 * 1024);
-  d.server.set_keep_alive_timeout(2);
+  d.server.set_payload_max_length(max_request_body);
   // httplib's default SO_REUSEPORT would let a second server share a port in use; SO_REUSEADDR
   // alone still allows a restart while old connections linger in TIME_WAIT.
   d.server.set_socket_options([](socket_t sock) {
@@ -311,6 +324,7 @@ extern "C" DashboardServer* microrov_dashboard_open(const DashboardOptions& opt,
     d.bound_port = d.opt.port;
   }
   const int bind_errno = errno;
+  if (bound) d.server.widen_backlog(128);
   if (!bound) {
     std::string why = bind_errno != 0 ? std::strerror(bind_errno) : "address unavailable";
     throw std::runtime_error("dashboard: cannot listen on " + d.opt.host + ":" + std::to_string(d.opt.port) +

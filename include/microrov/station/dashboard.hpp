@@ -18,6 +18,10 @@ struct DashboardOptions {
   int port = 8080;         // 0: an ephemeral port (see port())
   std::string token;       // empty: none, allowed only when host is a loopback address
   std::string assets_dir;  // index.html, dashboard.js, dashboard.css, uPlot.iife.min.js, uPlot.min.css
+  // One request per connection, which must arrive whole within this time (slow clients are
+  // cut), and at most this many connections being served per client address (503 beyond).
+  double request_timeout_s = 5.0;
+  int connections_per_client = 8;
 };
 
 class Dashboard {
