@@ -1,13 +1,23 @@
 #include "microrov/station/dashboard.hpp"
 
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <httplib.h>
+#include <netinet/in.h>
+#include <poll.h>
 #include <stdlib.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
 
 #include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -320,6 +330,132 @@ TEST_F(DashboardTest, TokenInTheUrlIsPercentEncoded) {
   start("a/b+c=");
   EXPECT_EQ(dash_->url(), "http://127.0.0.1:" + std::to_string(dash_->port()) + "/?token=a%2Fb%2Bc%3D");
   auto r = client_->Get("/api/state?token=a%2Fb%2Bc%3D");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+}
+
+// A raw TCP connection to the dashboard from a chosen loopback address (Linux routes all of
+// 127.0.0.0/8 to this host, so each address is another client).
+int connect_from(const char* source, int port) {
+  const int s = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in from{};
+  from.sin_family = AF_INET;
+  ::inet_pton(AF_INET, source, &from.sin_addr);
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_port = htons(static_cast<std::uint16_t>(port));
+  ::inet_pton(AF_INET, "127.0.0.1", &to.sin_addr);
+  if (::bind(s, reinterpret_cast<sockaddr*>(&from), sizeof from) != 0 ||
+      ::connect(s, reinterpret_cast<sockaddr*>(&to), sizeof to) != 0) {
+    ::close(s);
+    return -1;
+  }
+  return s;
+}
+
+// What the server sends before closing, within timeout_ms: the reply, "" for a close without one,
+// or none while the connection is still open.
+std::optional<std::string> reply_of(int s, int timeout_ms) {
+  std::string out;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(end - std::chrono::steady_clock::now()).count();
+    pollfd p{s, POLLIN, 0};
+    if (left <= 0 || ::poll(&p, 1, static_cast<int>(left)) <= 0) return std::nullopt;
+    char buf[1024];
+    const ssize_t r = ::recv(s, buf, sizeof buf, 0);
+    if (r <= 0) return out;
+    out.append(buf, static_cast<std::size_t>(r));
+  }
+}
+
+std::string raw_request(int port, const std::string& request) {
+  const int s = connect_from("127.0.0.1", port);
+  if (s < 0) return "no connection";
+  ::send(s, request.data(), request.size(), MSG_NOSIGNAL);
+  const std::optional<std::string> r = reply_of(s, 3000);
+  ::close(s);
+  return r.value_or("no reply");
+}
+
+// Ten clients trickle header bytes (slow-loris) and one of them opens ten connections: someone
+// else is still served at once, the one client gets no more than its share, and every trickling
+// connection is cut when its request time is up.
+TEST_F(DashboardTest, SlowClientsNeitherStarveOthersNorHoldOnForever) {
+  DashboardOptions o = options(assets_);
+  o.request_timeout_s = 2.0;
+  o.connections_per_client = 8;
+  dash_ = std::make_unique<Dashboard>(o, station_.snapshot(), station_.command());
+  const int port = dash_->port();
+  std::vector<int> greedy, many;
+  for (int i = 0; i < 10; ++i) greedy.push_back(connect_from("127.0.0.2", port));
+  for (int i = 0; i < 10; ++i) many.push_back(connect_from(("127.0.0." + std::to_string(10 + i)).c_str(), port));
+  std::vector<int> all = greedy;
+  all.insert(all.end(), many.begin(), many.end());
+  for (const int s : all) ASSERT_GE(s, 0);
+  std::atomic<bool> stop{false};
+  struct Join {
+    std::atomic<bool>& stop;
+    std::thread t;
+    ~Join() {
+      stop = true;
+      t.join();
+    }
+  } trickle{stop, std::thread([&] {
+    const std::string head = "GET /api/state HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Slow: ";
+    for (const int s : all) ::send(s, head.data(), head.size(), MSG_NOSIGNAL);
+    while (!stop) {
+      for (const int s : all) ::send(s, "a", 1, MSG_NOSIGNAL);
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  })};
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the attack is under way
+  httplib::Client c("127.0.0.1", port);
+  c.set_connection_timeout(1);
+  c.set_read_timeout(1);  // well inside the request time: served beside the attack, not after it
+  auto r = c.Get("/api/state");
+  ASSERT_TRUE(r) << httplib::to_string(r.error());
+  EXPECT_EQ(r->status, 200);
+  EXPECT_EQ(json::parse(r->body), fake_snapshot());
+  // 127.0.0.2 is served 8 connections at a time: 2 refused at once.
+  auto refused = [&] {
+    int n = 0;
+    for (const int s : greedy) {
+      char head[12];
+      n += ::recv(s, head, sizeof head, MSG_PEEK | MSG_DONTWAIT) == 12 && std::string(head, 12) == "HTTP/1.1 503";
+    }
+    return n;
+  };
+  for (int i = 0; i < 100 && refused() < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_EQ(refused(), 2);
+  // Every trickling connection is cut at 2 s, with or without a reply.
+  int cut = 0;
+  for (const int s : all) cut += reply_of(s, 3000).has_value() ? 1 : 0;
+  EXPECT_EQ(cut, 20);
+  for (const int s : all) ::shutdown(s, SHUT_WR);
+  EXPECT_TRUE(station_.commands.empty());
+}
+
+TEST_F(DashboardTest, OnlyOneLoopbackHostHeaderIsServedWithoutAToken) {
+  start();
+  const int port = dash_->port();
+  const std::string host = "Host: 127.0.0.1:" + std::to_string(port) + "\r\n";
+  EXPECT_EQ(raw_request(port, "GET /api/state HTTP/1.1\r\n" + host + "\r\n").rfind("HTTP/1.1 200", 0), 0u);
+  for (const std::string& headers : {std::string("Host: \r\n"), std::string("Host:\r\n"), host + "Host: evil.example\r\n",
+                                     "Host: evil.example\r\n" + host, host + host, std::string()}) {
+    const std::string reply = raw_request(port, "GET /api/state HTTP/1.1\r\n" + headers + "\r\n");
+    EXPECT_EQ(reply.rfind("HTTP/1.1 403", 0), 0u) << headers << " -> " << reply.substr(0, 40);
+    EXPECT_EQ(reply.find("depth_hold"), std::string::npos) << headers;
+  }
+}
+
+TEST_F(DashboardTest, CommandBodiesAreBounded) {
+  start();
+  auto r = post(json({{"action", "arm"}, {"junk", std::string(60000, 'j')}}).dump());
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 413);
+  EXPECT_TRUE(station_.commands.empty());
+  r = post(json({{"action", "arm"}, {"note", std::string(3000, 'n')}}).dump());
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 200);
 }
