@@ -13,8 +13,11 @@ void DeadReckoning::reset() {
 }
 
 void DeadReckoning::update(double t_s, double left_units, double right_units, double heading_rad, double depth_m) {
+  if (!std::isfinite(t_s) || !std::isfinite(left_units) || !std::isfinite(right_units) || !std::isfinite(heading_rad) ||
+      !std::isfinite(depth_m))
+    return;
   if (t_ >= 0.0 && t_s < t_) reset();
-  if (t_ < 0.0) {
+  if (t_ < 0.0 || t_s - t_ > max_gap_s) {
     t_ = t_s;
     return;
   }
@@ -23,6 +26,7 @@ void DeadReckoning::update(double t_s, double left_units, double right_units, do
   // The surge time constant is seconds; 10 ms sub-steps keep the explicit update exact enough
   // for telemetry that may arrive late or in bursts.
   constexpr double h_max = 0.01;
+  const double before[] = {u_, north_, east_, thrust_};
   double left = t_s - t_;
   while (left > 1e-12) {
     const double h = std::min(h_max, left);
@@ -35,6 +39,13 @@ void DeadReckoning::update(double t_s, double left_units, double right_units, do
     north_ += h * u_ * std::cos(heading_rad);
     east_ += h * u_ * std::sin(heading_rad);
     left -= h;
+  }
+  if (!std::isfinite(u_) || !std::isfinite(north_) || !std::isfinite(east_) || !std::isfinite(thrust_)) {
+    // Commands or a depth far outside the model (a corrupted frame) overflowed it: hold.
+    u_ = before[0];
+    north_ = before[1];
+    east_ = before[2];
+    thrust_ = before[3];
   }
   t_ = t_s;
 }

@@ -65,7 +65,7 @@ nlohmann::json LiveState::build(const Station& st, const MissionStatus& mission)
   j["connected"] = l.connected;
   j["armed"] = v.armed();
   j["mode"] = v.mode() ? nlohmann::json(mode_name(*v.mode())) : nlohmann::json(nullptr);
-  const unsigned flags = v.named.count("flags") ? static_cast<unsigned>(v.named.at("flags")) : 0u;
+  const unsigned flags = v.flags();
   j["flags"] = {{"params_defaulted", (flags & link::flag_params_defaulted) != 0},
                 {"link_lost", (flags & link::flag_link_lost) != 0},
                 {"depth_fault", (flags & link::flag_depth_fault) != 0},

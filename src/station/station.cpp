@@ -37,6 +37,12 @@ std::string bounded_text(const std::string& s, std::uint64_t& cut) {
 bool same_float(float a, float b) { return a == b || std::abs(a - b) <= 1e-6f * std::max(1.0f, std::abs(b)); }
 }  // namespace
 
+unsigned VehicleState::flags() const {
+  const auto f = named.find("flags");
+  if (f == named.end() || !(f->second >= 0.0f && f->second <= 16777216.0f) || f->second != std::floor(f->second)) return 0u;
+  return static_cast<unsigned>(f->second);
+}
+
 std::optional<link::Mode> VehicleState::mode() const {
   link::Mode m;
   if (heartbeat && heartbeat->mode(m)) return m;
@@ -162,8 +168,7 @@ void Station::on_frame(const link::Frame& f) {
 }
 
 void Station::on_position() {
-  const auto flags = v_.named.find("flags");
-  const unsigned bits = flags == v_.named.end() ? 0u : static_cast<unsigned>(flags->second);
+  const unsigned bits = v_.flags();
   const bool rail = (bits & link::flag_turb_rail) != 0, below_zero = (bits & link::flag_turb_range) != 0;
   const TurbidityStatus before = v_.turbidity_status;
   if (turbidity_since_position_ && !rail && !below_zero) {

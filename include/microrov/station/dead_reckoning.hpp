@@ -17,7 +17,11 @@ class DeadReckoning {
 
   // Advances to time t_s (the vehicle's clock) with the rear commands (command units) and the
   // heading (rad, from North) and depth (m) measured then. The first call only sets the clock;
-  // a clock that goes back (a reboot) restarts at the origin.
+  // a clock that goes back (a reboot) restarts at the origin. Inputs that are not finite are
+  // ignored, and a gap longer than max_gap_s (the link was down, or a corrupted clock) is not
+  // integrated: the estimate holds across it instead of spinning through hours of sub-steps;
+  // nor is a step that would leave the estimate non-finite (values far outside the model).
+  static constexpr double max_gap_s = 5.0;
   void update(double t_s, double left_units, double right_units, double heading_rad, double depth_m);
   void reset();
 

@@ -53,7 +53,7 @@ struct VehicleState {
   std::map<std::string, float> params;  // PARAM_VALUE by id
   std::uint16_t param_count = 0;        // as the vehicle reports it
   std::optional<link::CommandAck> ack;  // the latest COMMAND_ACK
-  std::vector<std::string> statustext;  // printable (vehicle_text.hpp); at least the latest max_statustexts
+  std::vector<std::string> statustext;  // printable (vehicle_text.hpp); the latest max_statustexts to twice as many
   // Updated with each LOCAL_POSITION_NED: the turbidity that came since the previous one (none
   // when the vehicle sent none: a rail, a sensor not fitted), and the dead-reckoned track (once
   // SERVO_OUTPUT_RAW has shown the thrusters).
@@ -61,6 +61,9 @@ struct VehicleState {
   TurbidityStatus turbidity_status = TurbidityStatus::none;
   std::optional<PlanarTrack> track;
   bool armed() const { return heartbeat && heartbeat->armed(); }
+  // The status bits of the "flags" named value (vehicle_flags.hpp); 0 while none came or when
+  // it is not a whole number of 0 .. 2^24 (a float holds those exactly).
+  unsigned flags() const;
   std::optional<link::Mode> mode() const;
 };
 
