@@ -13,6 +13,14 @@ gtest_discover_tests(station_tests TEST_PREFIX station. DISCOVERY_TIMEOUT 60
                      PROPERTIES RUN_SERIAL TRUE
                                 ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/fil/lsan.supp:print_suppressions=0")
 
+# The receive path's soak (see receive_soak.cpp): a fixed seed and frame count in CI, as the link
+# decoder's fuzz runs a bounded campaign; longer ones: station_receive_soak --seed N --seconds 600
+add_executable(station_receive_soak receive_soak.cpp)
+target_link_libraries(station_receive_soak PRIVATE microrov::station)
+microrov_warnings(station_receive_soak)
+add_test(NAME station.ReceiveSoak COMMAND station_receive_soak --seed 1 --frames 200000 --seconds 120)
+set_tests_properties(station.ReceiveSoak PROPERTIES TIMEOUT 300)
+
 # Interoperability with node-mavlink from npm (tests/station/interop): `npm ci` into the build
 # tree as a CTest fixture (it needs the npm registry, so the build itself stays offline), then
 # both directions.

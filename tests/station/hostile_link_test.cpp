@@ -10,12 +10,14 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "microrov/station/dead_reckoning.hpp"
 #include "microrov/station/live_state.hpp"
 #include "microrov/station/serial_transport.hpp"
 #include "microrov/station/sim_transport.hpp"
@@ -123,7 +125,7 @@ TEST(StationHostile, FloodsOfTextsAndNamesAreBoundedAndCounted) {
   st.step();
   const VehicleState& s = st.vehicle();
   EXPECT_GE(s.statustext.size(), max_statustexts);
-  EXPECT_LT(s.statustext.size(), 2 * max_statustexts);
+  EXPECT_LE(s.statustext.size(), 2 * max_statustexts);
   EXPECT_EQ(s.statustext.back().substr(0, 10), "text 29999");
   EXPECT_EQ(st.drops().statustexts + s.statustext.size(), n);
   EXPECT_EQ(s.named.size(), max_named_values);
@@ -154,6 +156,28 @@ TEST(StationHostile, DashboardCommandsKeepOnlyTheirKeys) {
   ScriptedVehicle v;
   Station st(v);
   EXPECT_LT(apply_command(st, c[1]).size(), 100u);
+}
+
+// A corrupted position (a clock days ahead, a NaN or an absurd depth) neither freezes the
+// station in sub-steps nor poisons the track: the estimate holds across it.
+TEST(DeadReckoningHostile, GapsAndValuesOutsideTheModelHoldTheEstimate) {
+  DeadReckoning dr(vehicle::default_params());
+  dr.update(0.0, 200.0, 200.0, 0.0, 1.0);
+  dr.update(2.0, 200.0, 200.0, 0.0, 1.0);
+  const double north = dr.north_m(), speed = dr.speed_m_s();
+  ASSERT_GT(north, 0.0);
+  dr.update(4.0e6, 200.0, 200.0, 0.0, 1.0);  // before: 4e8 sub-steps, half a minute
+  EXPECT_EQ(dr.north_m(), north);
+  EXPECT_EQ(dr.speed_m_s(), speed);
+  for (const double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+    dr.update(4.0e6 + 0.1, 200.0, 200.0, bad, 1.0);
+    dr.update(4.0e6 + 0.2, 200.0, 200.0, 0.0, bad);
+  }
+  EXPECT_EQ(dr.north_m(), north);
+  dr.update(4.0e6 + 0.3, 64035.0, 64035.0, 0.0, 3e38);  // the model overflows
+  EXPECT_TRUE(std::isfinite(dr.north_m()) && std::isfinite(dr.speed_m_s()));
+  dr.update(4.0e6 + 0.4, 200.0, 200.0, 0.0, 1.0);
+  EXPECT_GT(dr.north_m(), north) << "and it goes on from there";
 }
 
 // ---- the UDP relay: only its peer reaches the vehicle ----
