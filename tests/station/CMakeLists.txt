@@ -13,6 +13,15 @@ gtest_discover_tests(station_tests TEST_PREFIX station. DISCOVERY_TIMEOUT 60
                      PROPERTIES RUN_SERIAL TRUE
                                 ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/fil/lsan.supp:print_suppressions=0")
 
+# The station as a process (the CLI's signals and summary), apart so that station_tests does not
+# wait for the CLI to build.
+add_executable(station_process_tests station_signal_test.cpp)
+target_link_libraries(station_process_tests PRIVATE microrov::link nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(station_process_tests PRIVATE MICROROV_BIN="$<TARGET_FILE:microrov>")
+add_dependencies(station_process_tests microrov)
+microrov_warnings(station_process_tests)
+gtest_discover_tests(station_process_tests TEST_PREFIX station. DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
+
 # The receive path's soak (see receive_soak.cpp): a fixed seed and frame count in CI, as the link
 # decoder's fuzz runs a bounded campaign; longer ones: station_receive_soak --seed N --seconds 600
 add_executable(station_receive_soak receive_soak.cpp)
