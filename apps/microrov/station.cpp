@@ -124,6 +124,7 @@ void run(const StationArgs& a) {
   // Created once every check has passed: a refused start leaves nothing in --log.
   std::unique_ptr<station::TelemetryLog> log;
   std::unique_ptr<station::UdpRelay> relay;
+  if (a.udp.empty() && a.udp_accept != "target") throw InputError("--udp-accept: needs --udp");
   if (!a.udp.empty()) {
     if (a.udp_accept != "target" && a.udp_accept != "first")
       throw InputError("--udp-accept: '" + a.udp_accept + "': expected target or first");

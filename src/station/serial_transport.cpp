@@ -88,7 +88,10 @@ void SerialTransport::flush() {
 }
 
 void SerialTransport::send(const std::uint8_t* data, std::size_t n) {
-  if (fd_ < 0 || queue_.size() + n > queue_limit) {
+  if (fd_ >= 0) flush();
+  // With the queue empty, a send of any size is begun (a relayed burst may exceed the queue) and
+  // its tail waits: a frame is never cut.
+  if (fd_ < 0 || (!queue_.empty() && queue_.size() + n > queue_limit)) {
     unsent_ += n;
     return;
   }

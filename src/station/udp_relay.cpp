@@ -121,7 +121,7 @@ std::string UdpRelay::peer() const {
   const sockaddr_in a = address(host_, port_);
   if (accept_ == UdpAccept::first && !locked_) {
     const std::string t = text_of(a);
-    return t.substr(0, t.rfind(':')) + ", the first sender";
+    return "the first sender from " + t.substr(0, t.rfind(':'));
   }
   return text_of(a);
 }

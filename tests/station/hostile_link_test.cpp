@@ -255,7 +255,7 @@ TEST(StationUdpHostile, AcceptFirstLocksOnTheFirstSenderAndTalksToItAlone) {
   ASSERT_GE(first, 0);
   ASSERT_GE(second, 0);
   UdpRelay relay("127.0.0.1:14550", UdpAccept::first);
-  EXPECT_EQ(relay.peer(), "127.0.0.1, the first sender");
+  EXPECT_EQ(relay.peer(), "the first sender from 127.0.0.1");
   const sockaddr_in to = relay_address(relay);
   const std::vector<std::uint8_t> a = arm_frame(250), b = arm_frame(251);
   ASSERT_GT(::sendto(first, a.data(), a.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to), 0);
@@ -317,6 +317,33 @@ class DeafVehicle {
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };
+
+// A relayed burst larger than the queue goes out whole when the port is free; a second one
+// while the first still waits is dropped whole, never cut.
+TEST(StationSerialHostile, ABurstLargerThanTheQueueIsSentWholeOrNotAtAll) {
+  int master = -1, slave = -1;
+  char name[128];
+  ASSERT_EQ(::openpty(&master, &slave, name, nullptr, nullptr), 0);
+  ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
+  SerialTransport port(name, 115200);
+  std::vector<std::uint8_t> burst(3 * SerialTransport::queue_limit);
+  for (std::size_t i = 0; i < burst.size(); ++i) burst[i] = static_cast<std::uint8_t>(i * 7);
+  port.send(burst.data(), burst.size());
+  EXPECT_EQ(port.bytes_unsent(), 0u);
+  std::vector<std::uint8_t> got;
+  std::uint8_t buf[4096];
+  for (int i = 0; i < 200 && got.size() < burst.size(); ++i) {
+    for (ssize_t r; (r = ::read(master, buf, sizeof buf)) > 0;) got.insert(got.end(), buf, buf + r);
+    port.advance(0.005);
+  }
+  EXPECT_EQ(got, burst);
+  // Nobody reads now: the first burst fills the terminal and waits; the second is dropped whole.
+  for (int i = 0; i < 100 && port.bytes_unsent() == 0; ++i) port.send(burst.data(), burst.size());
+  EXPECT_GT(port.bytes_unsent(), 0u);
+  EXPECT_EQ(port.bytes_unsent() % burst.size(), 0u);
+  ::close(slave);
+  ::close(master);
+}
 
 std::atomic<bool> stop_flag{false};
 extern "C" void on_stop(int) { stop_flag = true; }

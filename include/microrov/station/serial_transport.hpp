@@ -2,8 +2,9 @@
 // 8N1 at the given baud rate, read without blocking longer than asked. A port that goes away
 // (adapter unplugged, pty closed) is reopened once a second until it returns. Writes never wait:
 // what the port cannot take now waits in a queue of queue_limit bytes (a third of a second at
-// 115200 baud), written as the port drains; a send that does not fit is dropped whole and
-// counted, so a vehicle that stops reading cannot stall the station's loop.
+// 115200 baud; a single larger send is begun when the queue is empty), written as the port
+// drains; a send that does not fit is dropped whole and counted, so a vehicle that stops
+// reading cannot stall the station's loop.
 #pragma once
 
 #include <chrono>

@@ -32,7 +32,7 @@ class UdpRelay {
   int local_port() const;
   std::string local_address() const;  // "127.0.0.1:PORT", where the relay sends from
   std::string target() const { return target_; }
-  std::string peer() const;  // whom it accepts from: "HOST:PORT", or "HOST, first sender" until one is heard
+  std::string peer() const;  // whom it accepts from: "HOST:PORT", or "the first sender from HOST" until one is heard
   std::uint64_t sent() const { return sent_; }
   std::uint64_t refused() const { return refused_; }  // datagrams from anyone else
 
