@@ -243,6 +243,7 @@ void run(const StationArgs& a) {
     if (dash && mission && status.state == "idle") failure.clear();  // never started: not a failure
   }
   if (failure.empty() && !a.save_params.empty()) {
+    stop_requested = false;  // the signal that ended the run: saving follows, and a second one interrupts it
     if (const std::optional<std::size_t> n = st.save_params(a.save_params)) say(fmt::format("{} parameters saved to {}", *n, a.save_params));
     else failure = "--save-params: not every parameter came back";
   }
