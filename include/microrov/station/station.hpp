@@ -74,7 +74,7 @@ struct VehicleState {
 constexpr std::size_t max_event_chars = 240;      // longer event texts are cut, with a marker
 constexpr std::size_t max_logged_events = 10000;  // events in the log's sidecar per run
 constexpr std::size_t max_pending_events = 1000;  // events waiting for take_events()
-constexpr std::size_t max_statustexts = 1000;     // VehicleState::statustext, the latest kept
+constexpr std::size_t max_statustexts = 1000;     // VehicleState::statustext keeps the latest 1x to 2x this
 constexpr std::size_t max_named_values = 64;      // distinct NAMED_VALUE_FLOAT names
 constexpr std::size_t max_params = 1024;          // distinct parameter ids
 
