@@ -20,7 +20,9 @@ target_link_libraries(station_process_tests PRIVATE microrov::link nlohmann_json
 target_compile_definitions(station_process_tests PRIVATE MICROROV_BIN="$<TARGET_FILE:microrov>")
 add_dependencies(station_process_tests microrov)
 microrov_warnings(station_process_tests)
-gtest_discover_tests(station_process_tests TEST_PREFIX station. DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
+gtest_discover_tests(station_process_tests TEST_PREFIX station. DISCOVERY_TIMEOUT 60
+                     PROPERTIES RUN_SERIAL TRUE
+                                ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/fil/lsan.supp:print_suppressions=0")
 
 # The receive path's soak (see receive_soak.cpp): a fixed seed and frame count in CI, as the link
 # decoder's fuzz runs a bounded campaign; longer ones: station_receive_soak --seed N --seconds 600
