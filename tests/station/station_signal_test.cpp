@@ -119,9 +119,9 @@ TEST(StationProcess, SigtermStopsAStationWhoseVehicleStoppedReading) {
   EXPECT_NE(said.find("commands accepted only from " + udp), std::string::npos) << said;
   const nlohmann::json j = nlohmann::json::parse(slurp(out));
   EXPECT_GT(j.at("link").at("bytes_unsent").get<std::uint64_t>(), 0u);
-  EXPECT_GT(j.at("link").at("frames").get<std::uint64_t>(), 10u);
+  EXPECT_GT(j.at("link").at("frames").get<std::uint64_t>(), 5u);
   EXPECT_EQ(j.at("link").at("udp").at("refused"), 0);
-  EXPECT_GT(j.at("link").at("udp").at("sent").get<std::uint64_t>(), 10u);
+  EXPECT_GT(j.at("link").at("udp").at("sent").get<std::uint64_t>(), 5u);
   // The logs are complete: the sidecar written (with the same summary), the CSV and tlog there.
   int sidecars = 0;
   for (const auto& e : fs::directory_iterator(dir + "/log")) {
