@@ -1,4 +1,4 @@
-add_executable(station_tests station_test.cpp dashboard_test.cpp survey_test.cpp gains_file_test.cpp)
+add_executable(station_tests station_test.cpp dashboard_test.cpp survey_test.cpp gains_file_test.cpp hostile_link_test.cpp)
 target_link_libraries(station_tests PRIVATE microrov::station microrov::sysid microrov::fil microrov::report PkgConfig::HTTPLIB
                                             GTest::gtest_main)
 target_compile_definitions(station_tests PRIVATE MICROROV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -12,6 +12,25 @@ endif()
 gtest_discover_tests(station_tests TEST_PREFIX station. DISCOVERY_TIMEOUT 60
                      PROPERTIES RUN_SERIAL TRUE
                                 ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/fil/lsan.supp:print_suppressions=0")
+
+# The station as a process (the CLI's signals and summary), apart so that station_tests does not
+# wait for the CLI to build.
+add_executable(station_process_tests station_signal_test.cpp)
+target_link_libraries(station_process_tests PRIVATE microrov::link nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(station_process_tests PRIVATE MICROROV_BIN="$<TARGET_FILE:microrov>")
+add_dependencies(station_process_tests microrov)
+microrov_warnings(station_process_tests)
+gtest_discover_tests(station_process_tests TEST_PREFIX station. DISCOVERY_TIMEOUT 60
+                     PROPERTIES RUN_SERIAL TRUE
+                                ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/fil/lsan.supp:print_suppressions=0")
+
+# The receive path's soak (see receive_soak.cpp): a fixed seed and frame count in CI, as the link
+# decoder's fuzz runs a bounded campaign; longer ones: station_receive_soak --seed N --seconds 600
+add_executable(station_receive_soak receive_soak.cpp)
+target_link_libraries(station_receive_soak PRIVATE microrov::station)
+microrov_warnings(station_receive_soak)
+add_test(NAME station.ReceiveSoak COMMAND station_receive_soak --seed 1 --frames 200000 --seconds 120)
+set_tests_properties(station.ReceiveSoak PROPERTIES TIMEOUT 300)
 
 # Interoperability with node-mavlink from npm (tests/station/interop): `npm ci` into the build
 # tree as a CTest fixture (it needs the npm registry, so the build itself stays offline), then
