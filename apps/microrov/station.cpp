@@ -187,7 +187,7 @@ void run(const StationArgs& a) {
     if (!failure.empty()) break;
     const std::string p = g.axis == "heave" ? "HV_" : "YAW_";
     for (const auto& [id, v] : {std::pair{p + "KP", g.kp}, {p + "KI", g.ki}}) {
-      if (!st.apply_param(id, static_cast<float>(v))) {
+      if (!st.apply_param(id, v)) {
         failure = fmt::format("--gains: {} = {} was not kept by the vehicle", id, v);
         break;
       }

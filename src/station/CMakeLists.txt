@@ -1,6 +1,7 @@
 # The ground station: transports (serial port, the emulated firmware, the native simulator
 # speaking MAVLink), the link, logs and missions, and the FIL scenarios flown through it.
 add_library(microrov_station
+  command_limits.cpp
   dead_reckoning.cpp
   fil_scenario.cpp
   fil_transport.cpp

@@ -50,7 +50,7 @@ FilScenarioResult run_fil_scenario(const FilScenarioOptions& opt) {
       {"HV_KP", opt.heave.kp}, {"HV_KI", opt.heave.ki}, {"YAW_KP", opt.yaw.kp}, {"YAW_KI", opt.yaw.ki},
       {"HV_FF", opt.heave_to_yaw_ff}};
   for (const auto& [id, value] : gains) {
-    if (!st.apply_param(id, static_cast<float>(value)))
+    if (!st.apply_param(id, value))
       throw std::runtime_error(opt.elf + ": PARAM_SET " + id + " was not confirmed by PARAM_VALUE");
   }
   // As a pilot would: arm in manual and hold the vehicle where it floats still with the sticks

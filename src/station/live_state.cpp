@@ -6,6 +6,7 @@
 
 #include "finite_or_null.hpp"
 #include "microrov/link/vehicle_flags.hpp"
+#include "microrov/station/command_limits.hpp"
 #include "microrov/station/station.hpp"
 
 namespace microrov::station {
@@ -133,13 +134,17 @@ nlohmann::json LiveState::queue_command(const nlohmann::json& c) {
     if (!c.contains("mode") || !c["mode"].is_string() || !modes().count(c["mode"].get<std::string>()) || c["mode"] == "experiment")
       return no("mode must be one of disarmed, manual, depth_hold, heading_hold, depth_heading_hold");
   } else if (a == "setpoint") {
-    const bool d = is_number(c, "depth"), y = is_number(c, "yaw");
-    if (!d && !y) return no("setpoint needs a finite depth or yaw");
-    if (d && (c["depth"].get<double>() < 0.0 || c["depth"].get<double>() > 30.0)) return no("depth must be within 0 .. 30 m");
+    if (!c.contains("depth") && !c.contains("yaw")) return no("setpoint needs a finite depth or yaw");
+    for (const char* k : {"depth", "yaw"}) {
+      if (!c.contains(k)) continue;
+      const double v = is_number(c, k) ? c[k].get<double>() : std::nan("");
+      if (const std::string why = k[0] == 'd' ? depth_setpoint_error(v) : yaw_setpoint_error(v); !why.empty()) return no(why);
+    }
   } else if (a == "param") {
     if (!c.contains("name") || !c["name"].is_string() || c["name"].get<std::string>().empty() || c["name"].get<std::string>().size() > 16)
       return no("param needs a name of 1 to 16 characters");
     if (!is_number(c, "value")) return no("param needs a finite value");
+    if (const std::string why = param_error(c["name"], c["value"].get<double>()); !why.empty()) return no(why);
   } else if (a == "mission") {
     if (!c.contains("run") || !c["run"].is_boolean()) return no("mission needs run: true or false");
   } else if (a != "arm" && a != "disarm") {

@@ -1,7 +1,11 @@
 #include "microrov/station/station.hpp"
 
+#include <fmt/core.h>
+
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 #include <thread>
 
 #include "microrov/io/atomic_file.hpp"
@@ -22,7 +26,6 @@ std::string text_of(const char (&s)[N]) {
   return std::string(buf, n);
 }
 
-bool same_float(float a, float b) { return a == b || std::abs(a - b) <= 1e-6f * std::max(1.0f, std::abs(b)); }
 }  // namespace
 
 std::optional<link::Mode> VehicleState::mode() const {
@@ -266,11 +269,15 @@ bool Station::set_mode(link::Mode m) {
   return run_until([&] { return v_.mode() == m; }, 2.5);
 }
 
-bool Station::apply_param(const std::string& id, float value) {
+bool Station::apply_param(const std::string& id, double value) {
+  // Parameters travel as float32 both ways: the echo must be exactly the float32 sent.
+  if (!(std::abs(value) <= static_cast<double>(std::numeric_limits<float>::max())))
+    throw std::invalid_argument(fmt::format("{} = {:g}: not a number a float32 parameter can hold", id, value));
+  const auto asked = static_cast<float>(value);
   for (int attempt = 0; attempt < 3; ++attempt) {
     v_.params.erase(id);
-    param_set(id, value);
-    if (run_until([&] { return v_.params.count(id) != 0; }, 1.0)) return same_float(v_.params.at(id), value);
+    param_set(id, asked);
+    if (run_until([&] { return v_.params.count(id) != 0; }, 1.0)) return v_.params.at(id) == asked;
   }
   return false;
 }

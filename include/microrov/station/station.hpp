@@ -105,8 +105,10 @@ class Station {
   std::optional<std::uint8_t> command_ack(std::uint16_t cmd, float p1 = 0, float p2 = 0, float p3 = 0, float p4 = 0);
   bool arm(bool on) { return command_ack(link::mav_cmd_component_arm_disarm, on ? 1.0f : 0.0f) == link::mav_result_accepted; }
   bool set_mode(link::Mode m);
-  // PARAM_SET until the PARAM_VALUE echo (3 tries): true when the vehicle kept this value.
-  bool apply_param(const std::string& id, float value);
+  // PARAM_SET until the PARAM_VALUE echo (3 tries): true when the vehicle kept this value, the
+  // float32 nearest it. A value no float32 holds (1e39) is refused before sending:
+  // std::invalid_argument naming the parameter.
+  bool apply_param(const std::string& id, double value);
   // Every parameter: PARAM_REQUEST_LIST, then PARAM_REQUEST_READ for any missed. True when all
   // of param_count arrived.
   bool read_all_params(double timeout_s = 10.0);
