@@ -6,6 +6,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <utility>
+
+#include "microrov/station/command_limits.hpp"
 
 namespace microrov::station {
 
@@ -67,6 +70,11 @@ class Reader {
     g.axis = axis.get<std::string>();
     g.kp = number(f.kp);
     g.ki = number(f.ki);
+    // The vehicle's range for them (HV_KP, ...): refused here, not by the vehicle mid-mission.
+    const std::string p = g.axis == "heave" ? "HV_" : "YAW_";
+    const std::pair<const char*, std::string> checks[] = {{f.kp, param_error(p + "KP", g.kp)}, {f.ki, param_error(p + "KI", g.ki)}};
+    for (const auto& [key, why] : checks)
+      if (!why.empty()) fail(fmt::format("key '{}': {}", key, why));
     return g;
   }
 

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include <stdexcept>
 #include <toml++/toml.h>
 
+#include "microrov/station/command_limits.hpp"
 #include "microrov/station/gains_file.hpp"
 #include "microrov/station/station.hpp"
 
@@ -29,12 +31,45 @@ struct Where {
 
 int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
 
+// target - measured as the shorter turn, in (-pi, pi]: a heading held near pi is reported on
+// either side of it (3.13 or -3.13), and both are 0.01 rad from 3.14.
+double heading_error(double target_rad, double measured_rad) {
+  const double e = std::remainder(target_rad - measured_rad, 2.0 * std::numbers::pi);
+  return e <= -std::numbers::pi ? e + 2.0 * std::numbers::pi : e;
+}
+
 std::optional<double> number(const toml::table& t, const char* key, const Where& w) {
   const toml::node* n = t.get(key);
   if (!n) return std::nullopt;
   const std::optional<double> v = n->value<double>();
   if (!v || !std::isfinite(*v)) Where{w.path, line_of(*n)}.fail(fmt::format("'{}' must be a finite number", key));
   return v;
+}
+
+// The longest span of time a mission may give (a step's start, a wait, a timeout): a day, more
+// than the vehicle's battery lasts. Beyond it is a slip of the keyboard, and the station would
+// run on for it.
+constexpr double max_span_s = 86400.0;
+
+// A span of time in seconds: a finite number and at most max_span_s (the caller checks its
+// lower bound, which differs by key).
+std::optional<double> seconds(const toml::table& t, const char* key, const Where& w) {
+  const std::optional<double> v = number(t, key, w);
+  if (v && *v > max_span_s)
+    Where{w.path, line_of(*t.get(key))}.fail(fmt::format("'{}' = {:g} s is longer than a mission allows ({:g} s, a day)", key, *v, max_span_s));
+  return v;
+}
+
+// One of command_limits' verdicts on a key's value: refused at the key's line, naming it.
+void limit(const toml::table& t, const char* key, const Where& w, const std::string& why) {
+  if (why.empty()) return;
+  const toml::node* n = t.get(key);
+  Where{w.path, n ? line_of(*n) : w.line}.fail(fmt::format("'{}': {}", key, why));
+}
+
+// A heading in degrees (leg, profile): one turn either way, as a yaw setpoint in radians.
+void heading_limit(const toml::table& t, const char* key, const Where& w, const std::optional<double>& deg) {
+  if (deg && std::abs(*deg) > 360.0) limit(t, key, w, fmt::format("{:g} deg is outside -360 .. 360 deg", *deg));
 }
 
 std::string text(const toml::table& t, const char* key, const Where& w, bool required) {
@@ -63,6 +98,9 @@ std::pair<double, double> gains(const toml::table& t, const char* key, const Whe
     if (a->size() != 2) at.fail(fmt::format("'{}' must be [kp, ki]", key));
     const std::optional<double> kp = (*a)[0].value<double>(), ki = (*a)[1].value<double>();
     if (!kp || !ki || !std::isfinite(*kp) || !std::isfinite(*ki)) at.fail(fmt::format("'{}' must be two numbers [kp, ki]", key));
+    const std::string p = std::string(key) == "heave" ? "HV_" : "YAW_";
+    for (const std::string& why : {param_error(p + "KP", *kp), param_error(p + "KI", *ki)})
+      if (!why.empty()) at.fail(fmt::format("'{}': {}", key, why));
     return {*kp, *ki};
   }
   if (const std::optional<std::string> f = n.value<std::string>()) {
@@ -141,7 +179,7 @@ MissionStep parse_step(const toml::table& t, const Where& w, const std::string& 
     const auto sp = spelled.find(name);
     return sp == spelled.end() ? name : sp->second;
   };
-  s.at = number(t, "at", w);
+  s.at = seconds(t, "at", w);
   if (s.at && *s.at < 0.0) w.fail("'at' must be >= 0 s");
   const std::string& a = s.action;
   if (a == "mode") {
@@ -158,14 +196,15 @@ MissionStep parse_step(const toml::table& t, const Where& w, const std::string& 
     s.yaw = number(t, "yaw", w);
     if (!s.depth && !s.yaw) w.fail(fmt::format("'{}' needs depth or yaw", a));
     if (a == "wait_until" && s.depth && s.yaw) w.fail("'wait_until' takes depth or yaw, not both");
-    if (s.depth && (*s.depth < 0.0 || *s.depth > 30.0)) w.fail("depth must be within 0 .. 30 m");
+    if (s.depth) limit(t, "depth", w, depth_setpoint_error(*s.depth));
+    if (s.yaw) limit(t, "yaw", w, yaw_setpoint_error(*s.yaw));
     if (a == "wait_until") {
       s.tolerance = number(t, "tolerance", w).value_or(0.05);
-      s.timeout_s = number(t, key("timeout_s"), w).value_or(30.0);
+      s.timeout_s = seconds(t, key("timeout_s"), w).value_or(30.0);
       if (!(s.tolerance > 0.0) || !(s.timeout_s > 0.0)) w.fail("tolerance and timeout_s must be > 0");
     }
   } else if (a == "wait") {
-    const std::optional<double> sec = number(t, key("duration_s"), w);
+    const std::optional<double> sec = seconds(t, key("duration_s"), w);
     if (!sec || *sec < 0.0) w.fail("'wait' needs duration_s >= 0");
     s.duration_s = *sec;
   } else if (a == "param") {
@@ -174,10 +213,14 @@ MissionStep parse_step(const toml::table& t, const Where& w, const std::string& 
     const std::optional<double> v = number(t, "value", w);
     if (!v) w.fail("'param' needs a value");
     s.value = *v;
+    const std::vector<std::string> known = param_names();
+    const bool is_known = std::find(known.begin(), known.end(), s.name) != known.end();
+    limit(t, is_known ? "value" : "name", w, param_error(s.name, s.value));
   } else if (a == "gains") {
     if (t.get("heave")) s.heave_gains = gains(t, "heave", w, mission_path, warnings);
     if (t.get("yaw")) s.yaw_gains = gains(t, "yaw", w, mission_path, warnings);
     s.ff = number(t, "ff", w);
+    if (s.ff) limit(t, "ff", w, param_error("HV_FF", *s.ff));
     if (!s.heave_gains && !s.yaw_gains && !s.ff) w.fail("'gains' needs heave, yaw or ff");
   } else if (a == "experiment") {
     const std::string profile = text(t, "profile", w, false), axis = text(t, "axis", w, false);
@@ -190,6 +233,11 @@ MissionStep parse_step(const toml::table& t, const Where& w, const std::string& 
     s.duration_s = number(t, "duration_s", w).value_or(s.duration_s);
     s.seed = number(t, "seed", w).value_or(s.seed);
     if (!(s.duration_s > 0.0)) w.fail("duration_s must be > 0");
+    // The vehicle's EXP_* parameters carry them.
+    limit(t, "amplitude", w, param_error("EXP_AMP", s.amplitude));
+    limit(t, "step_s", w, param_error("EXP_STEP_S", s.step_s));
+    limit(t, "duration_s", w, param_error("EXP_DUR_S", s.duration_s));
+    limit(t, "seed", w, param_error("EXP_SEED", s.seed));
   } else if (a == "save_params") {
     s.file = resolve(text(t, "file", w, true), mission_path);
   } else if (a == "surge") {
@@ -199,16 +247,17 @@ MissionStep parse_step(const toml::table& t, const Where& w, const std::string& 
   } else if (a == "leg") {
     s.heading_deg = number(t, "heading_deg", w);
     if (!s.heading_deg) w.fail("'leg' needs heading_deg");
-    const std::optional<double> d = number(t, "duration_s", w);
+    heading_limit(t, "heading_deg", w, s.heading_deg);
+    const std::optional<double> d = seconds(t, "duration_s", w);
     if (!d || !(*d > 0.0)) w.fail("'leg' needs duration_s > 0");
     s.duration_s = *d;
     s.surge = number(t, "surge", w).value_or(0.5);
     if (s.surge < -1.0 || s.surge > 1.0) w.fail("surge must be within -1 .. 1");
     s.depth = number(t, "depth", w);
-    if (s.depth && (*s.depth < 0.0 || *s.depth > 30.0)) w.fail("depth must be within 0 .. 30 m");
+    if (s.depth) limit(t, "depth", w, depth_setpoint_error(*s.depth));
     s.turn_tolerance_deg = number(t, "turn_tolerance_deg", w).value_or(5.0);
-    s.turn_timeout_s = number(t, key("turn_timeout_s"), w).value_or(30.0);
-    s.settle_s = number(t, "settle_s", w).value_or(3.0);
+    s.turn_timeout_s = seconds(t, key("turn_timeout_s"), w).value_or(30.0);
+    s.settle_s = seconds(t, "settle_s", w).value_or(3.0);
     if (!(s.turn_tolerance_deg > 0.0) || !(s.turn_timeout_s > 0.0) || s.settle_s < 0.0)
       w.fail("turn_tolerance_deg and turn_timeout_s must be > 0, settle_s >= 0");
   } else if (a == "profile") {
@@ -218,13 +267,14 @@ MissionStep parse_step(const toml::table& t, const Where& w, const std::string& 
     s.to = *to;
     if (s.from < 0.0 || s.from > 30.0 || s.to < 0.0 || s.to > 30.0) w.fail("from and to must be within 0 .. 30 m");
     s.step = number(t, "step", w).value_or(0.2);
-    s.dwell_s = number(t, "dwell_s", w).value_or(10.0);
+    s.dwell_s = seconds(t, "dwell_s", w).value_or(10.0);
     s.tolerance = number(t, "tolerance", w).value_or(0.05);
-    s.timeout_s = number(t, key("timeout_s"), w).value_or(30.0);
+    s.timeout_s = seconds(t, key("timeout_s"), w).value_or(30.0);
     if (!(s.step > 0.0) || s.dwell_s < 0.0 || !(s.tolerance > 0.0) || !(s.timeout_s > 0.0))
       w.fail("step, tolerance and timeout_s must be > 0 and dwell_s >= 0");
     if (std::abs(s.to - s.from) / s.step > 1000.0) w.fail("more than 1000 levels: make step larger");
     s.heading_deg = number(t, "heading_deg", w);
+    heading_limit(t, "heading_deg", w, s.heading_deg);
   }
   return s;
 }
@@ -308,11 +358,11 @@ MissionResult run_mission(Station& st, const Mission& m, const std::function<boo
     return {};
   };
   auto heading_rad = [](double deg) { return std::remainder(deg * std::numbers::pi / 180.0, 2.0 * std::numbers::pi); };
-  auto heading_within = [&](double tolerance_rad) {
+  auto yaw_within = [&](double target_rad, double tolerance_rad) {
     const VehicleState& v = st.vehicle();
-    return yaw_sp && v.attitude &&
-           std::abs(std::remainder(static_cast<double>(v.attitude->yaw) - static_cast<double>(*yaw_sp), 2.0 * std::numbers::pi)) <= tolerance_rad;
+    return v.attitude && std::abs(heading_error(target_rad, static_cast<double>(v.attitude->yaw))) <= tolerance_rad;
   };
+  auto heading_within = [&](double tolerance_rad) { return yaw_sp && yaw_within(static_cast<double>(*yaw_sp), tolerance_rad); };
   auto depth_within = [&](double target, double tolerance) {
     const VehicleState& v = st.vehicle();
     return v.position && std::abs(static_cast<double>(v.position->z) - target) <= tolerance;
@@ -343,27 +393,23 @@ MissionResult run_mission(Station& st, const Mission& m, const std::function<boo
     } else if (a == "wait") {
       wait_for(s.duration_s);
     } else if (a == "wait_until") {
-      auto near = [&] {
-        const VehicleState& v = st.vehicle();
-        if (s.depth) return depth_within(*s.depth, s.tolerance);
-        return v.attitude && std::abs(static_cast<double>(v.attitude->yaw) - *s.yaw) <= s.tolerance;
-      };
+      auto near = [&] { return s.depth ? depth_within(*s.depth, s.tolerance) : yaw_within(*s.yaw, s.tolerance); };
       if (!run_until(near, s.timeout_s)) return fail(fmt::format("not within {} of the target after {} s", s.tolerance, s.timeout_s));
     } else if (a == "param") {
-      if (!st.apply_param(s.name, static_cast<float>(s.value))) return fail(fmt::format("{} = {} not kept by the vehicle", s.name, s.value));
+      if (!st.apply_param(s.name, s.value)) return fail(fmt::format("{} = {} not kept by the vehicle", s.name, s.value));
     } else if (a == "gains") {
       std::vector<std::pair<std::string, double>> set;
       if (s.heave_gains) set.insert(set.end(), {{"HV_KP", s.heave_gains->first}, {"HV_KI", s.heave_gains->second}});
       if (s.yaw_gains) set.insert(set.end(), {{"YAW_KP", s.yaw_gains->first}, {"YAW_KI", s.yaw_gains->second}});
       if (s.ff) set.emplace_back("HV_FF", *s.ff);
       for (const auto& [id, v] : set)
-        if (!st.apply_param(id, static_cast<float>(v))) return fail(fmt::format("{} = {} not kept by the vehicle", id, v));
+        if (!st.apply_param(id, v)) return fail(fmt::format("{} = {} not kept by the vehicle", id, v));
     } else if (a == "experiment") {
       const std::pair<const char*, double> set[] = {{"EXP_PROFILE", s.profile}, {"EXP_AXIS", s.axis},
                                                     {"EXP_AMP", s.amplitude},  {"EXP_STEP_S", s.step_s},
                                                     {"EXP_DUR_S", s.duration_s}, {"EXP_SEED", s.seed}};
       for (const auto& [id, v] : set)
-        if (!st.apply_param(id, static_cast<float>(v))) return fail(fmt::format("{} = {} not kept by the vehicle", id, v));
+        if (!st.apply_param(id, v)) return fail(fmt::format("{} = {} not kept by the vehicle", id, v));
       if (!st.set_mode(link::Mode::experiment)) return fail("the vehicle did not enter the experiment mode (armed?)");
       if (!run_until([&] { return st.vehicle().mode() != link::Mode::experiment; }, s.duration_s + 5.0))
         return fail("the experiment did not end in time");

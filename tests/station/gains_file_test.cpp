@@ -61,6 +61,9 @@ TEST(GainsFile, ErrorsNameTheFileTheKeyAndTheKeysExpected) {
       {R"({"kp": 1, "ki": 2})", "bad.json: expected a `microrov tune --json` result (settings.axis, best.kp and best.ki) or a `microrov design --json` one (axis, gains.kp and gains.ki)"},
       {"[400, 100]", "bad.json: expected a `microrov tune --json` result"},
       {"{\"best\": ", "bad.json: not JSON"},
+      // Gains the vehicle would refuse (its HV_KP, ... ranges): refused when the file is read.
+      {R"({"settings": {"axis": "heave"}, "best": {"kp": 5000, "ki": 1}})", "bad.json: key 'best.kp': HV_KP = 5000 is outside its range 0 .. 2000"},
+      {R"({"axis": "yaw", "gains": {"kp": 200, "ki": -3}})", "bad.json: key 'gains.ki': YAW_KI = -3 is outside its range 0 .. 1000"},
   };
   for (const Case& c : cases) {
     const std::string path = write_file(dir + "/bad.json", c.text);
