@@ -65,6 +65,7 @@ std::string fmt_roots(const lti::Roots& r) {
 
 void run(const AnalyzeArgs& a) {
   if (!(a.horizon > 0.0)) throw InputError("--horizon: must be a positive number of seconds");
+  check_range(a.horizon, 0.0, max_horizon_s, "--horizon", "s");
   if (!(a.settling > 0.0 && a.settling < 1.0)) throw InputError("--settling: must be a fraction in (0, 1)");
   const double skew = parse_number(a.skew, "--skew");
   std::string label;

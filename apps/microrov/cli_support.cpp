@@ -1,5 +1,7 @@
 #include "cli_support.hpp"
 
+#include <fmt/core.h>
+
 #include <charconv>
 #include <filesystem>
 #include <iostream>
@@ -16,6 +18,12 @@ double parse_number(const std::string& token, const std::string& what) {
   if (ec != std::errc() || ptr != last) throw InputError(what + ": '" + token + "' is not a number");
   if (!std::isfinite(v)) throw InputError(what + ": '" + token + "' is not a finite number");
   return v;
+}
+
+void check_range(double v, double lo, double hi, const std::string& what, const std::string& unit) {
+  const std::string u = unit.empty() ? "" : " " + unit;
+  if (!std::isfinite(v)) throw InputError(fmt::format("{}: {} is not a finite number", what, v));
+  if (v < lo || v > hi) throw InputError(fmt::format("{}: {:g}{} is outside {:g} .. {:g}{}", what, v, u, lo, hi, u));
 }
 
 std::vector<double> parse_numbers(const std::string& text, const std::string& what) {

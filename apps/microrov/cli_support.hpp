@@ -23,6 +23,17 @@ struct InputError : std::invalid_argument {
 // Numbers separated by spaces and/or commas; what names the option in messages.
 std::vector<double> parse_numbers(const std::string& text, const std::string& what);
 double parse_number(const std::string& token, const std::string& what);
+// A span of time, a rate or a count from the command line: finite and within lo .. hi, else
+// InputError naming the option ("--duration: 1e+308 s is outside 0 .. 604800 s").
+void check_range(double v, double lo, double hi, const std::string& what, const std::string& unit = "");
+// The stated maxima of the spans of time (docs/cli.md, "Bounds"): beyond them is a slip of the
+// keyboard, and the command would run on for it.
+constexpr double max_station_run_s = 604800.0;  // station --duration: a week
+constexpr double max_simulated_s = 86400.0;     // simulate and fil --duration: a day of vehicle time
+constexpr double max_horizon_s = 3600.0;        // a step response's horizon (tune, analyze, reproduce)
+constexpr double max_steps = 1e6;               // time steps of one step response (tune's --horizon / --dt)
+constexpr double max_count = 10000;             // optimiser runs, agents and iterations (tune, reproduce)
+
 // "KP,KI" as PI gains; fallback when text is empty.
 vehicle::PiGains parse_gains(const std::string& text, const std::string& what, vehicle::PiGains fallback);
 

@@ -5,9 +5,11 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <tuple>
 
 #include "cli_support.hpp"
 #include "microrov/fil/emulator.hpp"
+#include "microrov/station/command_limits.hpp"
 #include "microrov/station/fil_scenario.hpp"
 #include "microrov/vehicle/config.hpp"
 
@@ -28,7 +30,7 @@ struct FilArgs {
 
 void run(const FilArgs& a) {
   if (a.out.empty()) throw InputError("--out: an output CSV path is required");
-  if (a.duration < 0.0) throw InputError("--duration: must be >= 0 seconds");
+  check_range(a.duration, 0.0, max_simulated_s, "--duration", "s");
   if (a.scenario != "1" && a.scenario != "2") throw InputError("--scenario: '" + a.scenario + "' is not one of 1, 2");
   station::FilScenarioOptions o;
   o.scenario = a.scenario == "1" ? 1 : 2;
@@ -38,6 +40,12 @@ void run(const FilArgs& a) {
   o.heave = parse_gains(a.heave_pi, "--heave-pi", o.heave);
   o.yaw = parse_gains(a.yaw_pi, "--yaw-pi", o.yaw);
   o.heave_to_yaw_ff = a.ff;
+  // Sent as PARAM_SET: refused here when the firmware would refuse them.
+  const std::tuple<const char*, const char*, double> sent[] = {{"--heave-pi", "HV_KP", o.heave.kp}, {"--heave-pi", "HV_KI", o.heave.ki},
+                                                              {"--yaw-pi", "YAW_KP", o.yaw.kp},    {"--yaw-pi", "YAW_KI", o.yaw.ki},
+                                                              {"--heave-to-yaw-ff", "HV_FF", o.heave_to_yaw_ff}};
+  for (const auto& [option, id, v] : sent)
+    if (const std::string why = station::param_error(id, v); !why.empty()) throw InputError(std::string(option) + ": " + why);
   o.duration_s = a.duration;
   o.seed = a.seed;
   station::FilScenarioResult r = station::run_fil_scenario(o);

@@ -27,9 +27,15 @@ void run(ReproduceArgs a) {
   if (s.runs < 1) throw InputError("--runs: at least 1");
   if (s.agents < 8) throw InputError("--agents: at least 8");
   if (s.iterations < 1) throw InputError("--iterations: at least 1");
+  check_range(s.runs, 1, max_count, "--runs");
+  check_range(s.agents, 8, max_count, "--agents");
+  check_range(s.iterations, 1, max_count, "--iterations");
   if (!(s.horizon_s > 0.0)) throw InputError("--horizon: must be positive");
+  check_range(s.horizon_s, 0.0, max_horizon_s, "--horizon", "s");
   if (s.decimate < 1) throw InputError("--decimate: at least 1");
   if (s.mprl_steps < 5) throw InputError("--mprl-steps: at least 5");
+  check_range(static_cast<double>(s.decimate), 1, 1000, "--decimate");
+  check_range(s.mprl_steps, 5, 400, "--mprl-steps");  // as design's --grid
   s.peers = !a.no_peers;
   s.figures = !a.no_figures;
   namespace fs = std::filesystem;

@@ -33,7 +33,7 @@ struct SimulateArgs {
 
 void run(const SimulateArgs& a) {
   if (a.out.empty()) throw InputError("--out: an output CSV path is required");
-  if (a.duration < 0.0) throw InputError("--duration: must be >= 0 seconds");
+  check_range(a.duration, 0.0, max_simulated_s, "--duration", "s");
   vehicle::VehicleParams p = a.config.empty() ? vehicle::default_params() : vehicle::load_config(a.config);
   if (a.ideal_sensors) {
     p.depth_sensor.enabled = false;

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "cli_support.hpp"
+#include "microrov/station/command_limits.hpp"
 #include "microrov/station/dashboard.hpp"
 #include "microrov/station/fil_transport.hpp"
 #include "microrov/station/gains_file.hpp"
@@ -47,10 +48,19 @@ nlohmann::json link_json(const station::LinkReport& l) {
           {"link_losses", l.link_losses}, {"connected", l.connected}};
 }
 
+// The spans, rates and depths of the options: finite, within what is physical or stated.
+void check_bounds(const StationArgs& a) {
+  check_range(a.duration, 0.0, max_station_run_s, "--duration", "s");
+  // Pacing at less than a hundredth of real time would sleep for hours between loop periods.
+  if (a.speed != -1.0 && a.speed != 0.0 && !(a.speed >= 0.01 && a.speed <= 1000.0))
+    throw InputError(fmt::format("--speed: {:g} is neither 0 (as fast as the host allows) nor within 0.01 .. 1000 times real time", a.speed));
+  if (const std::string why = station::depth_setpoint_error(a.depth); !why.empty()) throw InputError("--depth: " + why);
+}
+
 void run(const StationArgs& a) {
   const int kinds = (a.sim ? 1 : 0) + (a.fil ? 1 : 0) + (a.port.empty() ? 0 : 1);
   if (kinds != 1) throw InputError("choose one of --port DEVICE, --sim or --fil");
-  if (a.duration < 0.0) throw InputError("--duration: must be >= 0 seconds");
+  check_bounds(a);
   // Load everything that can be wrong before opening the link.
   std::optional<station::Mission> mission;
   if (!a.mission.empty()) {

@@ -210,8 +210,14 @@ void run(TuneArgs a) {
   if (a.runs < 1) throw InputError("--runs: at least 1");
   if (a.agents < 8) throw InputError("--agents: at least 8");
   if (a.iterations < 1) throw InputError("--iterations: at least 1");
+  check_range(a.runs, 1, max_count, "--runs");
+  check_range(a.agents, 8, max_count, "--agents");
+  check_range(a.iterations, 1, max_count, "--iterations");
   if (!(a.horizon > 0.0)) throw InputError("--horizon: must be positive");
+  check_range(a.horizon, 0.0, max_horizon_s, "--horizon", "s");
   if (!(a.dt > 0.0) || a.dt > a.horizon) throw InputError("--dt: must be positive and below the horizon");
+  if (a.horizon / a.dt > max_steps)
+    throw InputError(fmt::format("--dt: {:g} s is {:g} steps of the {:g} s horizon; at most {:g}", a.dt, a.horizon / a.dt, a.horizon, max_steps));
   bool known = a.algorithm == "all" || a.algorithm == "pso_gen";
   for (const std::string& n : tune::algorithm_names()) known = known || n == a.algorithm;
   if (!known) throw InputError("--algorithm: '" + a.algorithm + "' is not one of mpa, pso, gwo, abc, sa, de, sade, cmaes, pso_gen, all");
