@@ -82,6 +82,11 @@ VehicleParams parse_onto(VehicleParams base, const std::string& text, const std:
 
 void validate(const VehicleParams& p, const std::string& source) {
   auto fail = [&](const std::string& key, const std::string& why) { throw ConfigError(source + ": key '" + key + "' " + why); };
+  // A floor as well as the ceiling below: 1e-9 s is 2e7 RK4 steps per control period and a run
+  // that never ends. 10 us resolves time constants a thousand times faster than a thruster's.
+  constexpr double min_internal_step_s = 1e-5;
+  if (!(p.internal_step_s >= min_internal_step_s))
+    fail("simulation.internal_step_s", "must be at least " + num(min_internal_step_s) + " s (got " + num(p.internal_step_s) + ")");
   if (!(p.internal_step_s <= max_internal_step(p) * (1.0 + 1e-9)))
     fail("simulation.internal_step_s", "must be at most half the fastest time constant of the model (" + num(max_internal_step(p)) +
                                            " s here) for RK4 to resolve it");

@@ -24,6 +24,9 @@ TEST(Bounds, DurationsAreFiniteAndBounded) {
   expect_bad_input("reproduce --out " + out + " --horizon 1e5", "--horizon: 100000 s is outside 0 .. 3600 s");
   expect_bad_input("tune --axis heave --horizon 1e7", "--horizon: 1e+07 s is outside 0 .. 3600 s");
   expect_bad_input("tune --axis heave --dt 1e-9", "--dt: 1e-09 s is 3e+10 steps of the 30 s horizon; at most 1e+06");
+  const std::string tiny = write_text(scratch_dir("microrov_bounds_"), "tiny.toml", "[simulation]\ninternal_step_s = 1e-9\n");
+  expect_bad_input("simulate --scenario 1 --out " + out + " --config " + tiny,
+                   tiny + ": key 'simulation.internal_step_s' must be at least 1e-05 s (got 1e-09)");
 }
 
 TEST(Bounds, CountsAreBounded) {

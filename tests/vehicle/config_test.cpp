@@ -61,6 +61,13 @@ TEST(Config, InternalStepIsBoundedByTheFastestTimeConstant) {
   EXPECT_EQ(error_of("[thrusters.rear]\ntime_constant_s = 0.01\n[simulation]\ninternal_step_s = 0.005\ncontrol_rate_hz = 100\n"), "");
 }
 
+// ... and from below: a step of 1e-9 s (a whole number of them per control period) would take
+// 2e7 RK4 steps per control period, and a simulation would never end.
+TEST(Config, InternalStepHasAFloor) {
+  EXPECT_EQ(error_of("[simulation]\ninternal_step_s = 1e-9\n"), "my.toml: key 'simulation.internal_step_s' must be at least 1e-05 s (got 1e-09)");
+  EXPECT_EQ(error_of("[simulation]\ninternal_step_s = 1e-5\n"), "");
+}
+
 TEST(Config, MissingFileIsNamed) {
   try {
     load_config("/nonexistent/vehicle.toml");
