@@ -8,6 +8,7 @@ add_library(microrov_station
   gains_file.cpp
   live_state.cpp
   mission.cpp
+  mission_run.cpp
   serial_transport.cpp
   sim_transport.cpp
   station.cpp

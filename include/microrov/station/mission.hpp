@@ -1,8 +1,8 @@
-// Missions: a TOML file of steps the station runs in order, headless. The grammar (every action
-// and key, with its type, unit, default and an example) is in docs/station.md, "Mission
-// grammar"; allowed_keys() in mission.cpp is its list of keys. A step fails when the vehicle
-// refuses it, does not confirm it, or a wait times out; the mission then stops there. Relative
-// file names are taken from the mission file's directory.
+// Missions: a TOML file of steps the station runs in order, headless; read in mission.cpp, run
+// in mission_run.cpp. The grammar (every action and key, with its type, unit, default and an
+// example) is in docs/station.md, "Mission grammar"; allowed_keys() in mission.cpp is its list of
+// keys. A step fails when the vehicle refuses it, does not confirm it, or a wait times out; the
+// mission then stops there. Relative file names are taken from the mission file's directory.
 #pragma once
 
 #include <functional>
@@ -48,6 +48,8 @@ struct Mission {
 // Throws std::runtime_error "FILE:LINE: ..." for a malformed mission or gains file, "FILE: cannot
 // open for reading" for a missing one.
 Mission load_mission(const std::string& path);
+// The same for a mission's text, path naming it in messages (and the base of relative files).
+Mission parse_mission(const std::string& text, const std::string& path);
 
 struct MissionResult {
   bool completed = false;
