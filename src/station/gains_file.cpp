@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -94,6 +95,8 @@ class Reader {
 GainsFile load_gains_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open for reading");
+  // A device or a pipe (/dev/zero, /dev/stdin) would be read for ever.
+  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": not a regular file");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);

@@ -274,8 +274,11 @@ MissionStep parse_step(const toml::table& t, const Where& w, const std::string& 
 
 Mission load_mission(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open for reading");
+  // A device or a pipe (/dev/zero, /dev/stdin) would be read for ever; a directory not at all.
+  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": not a regular file");
   std::ostringstream text;
-  if (!in || !(text << in.rdbuf())) throw std::runtime_error(path + ": cannot open for reading");
+  text << in.rdbuf();  // an empty file leaves text empty (and failbit set): a mission without steps
   return parse_mission(text.str(), path);
 }
 

@@ -140,5 +140,20 @@ timeout_s = 2
   EXPECT_TRUE(r.completed) << r.failure;
 }
 
+// A device would be read for ever (/dev/zero) or block (a pipe), a directory not at all: each is
+// refused by name, as a mission and as a gains file it names.
+TEST(MissionLimits, OnlyRegularFilesAreRead) {
+  const std::string dir = temp_dir("mission-files");
+  for (const std::string& p : {std::string("/dev/zero"), dir}) {
+    try {
+      load_mission(p);
+      ADD_FAILURE() << "read " << p;
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()), p + ": not a regular file");
+    }
+  }
+  expect_refused(dir, {"[[step]]\naction = \"gains\"\nyaw = \"/dev/zero\"\n", "mission.toml:3: 'yaw': /dev/zero: not a regular file"});
+}
+
 }  // namespace
 }  // namespace microrov::station
