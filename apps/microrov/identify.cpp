@@ -202,8 +202,10 @@ void run(const IdentifyArgs& a) {
   if (a.data.empty()) throw InputError("--data: a CSV file is required");
   if (a.ts < 0.0 || !std::isfinite(a.ts)) throw InputError("--ts: the sample time must be positive");
   if (a.max_iterations < 0) throw InputError("--max-iterations: must be >= 0");
+  check_range(a.max_iterations, 0, max_count, "--max-iterations");
   if (!(a.tolerance >= 0.0)) throw InputError("--tolerance: must be >= 0");
   if (a.max_lag < 1) throw InputError("--max-lag: must be >= 1");
+  check_range(a.max_lag, 1, max_count, "--max-lag");
   if (a.decimate < 1) throw InputError("--decimate: must be >= 1");
   if (!(a.jitter_tol >= 0.0 && a.jitter_tol < 1.0)) throw InputError("--jitter-tol: must be a fraction in [0, 1) of the median interval");
   sysid::ModelType type;
