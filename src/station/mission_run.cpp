@@ -2,9 +2,11 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
+#include "microrov/station/command_limits.hpp"
 #include "microrov/station/station.hpp"
 
 namespace microrov::station {
@@ -56,7 +58,10 @@ MissionResult run_mission(Station& st, const Mission& m, const std::function<boo
     const VehicleState& v = st.vehicle();
     if (v.mode() == link::Mode::depth_heading_hold) return {};
     if (!v.armed()) return "the vehicle is not armed";
-    if (!depth_sp && v.position) depth_sp = v.position->z;
+    // The vehicle's own depth reads a little above 0 at the surface: held at the surface instead,
+    // within the range the station sends (command_limits).
+    if (!depth_sp && v.position)
+      depth_sp = std::clamp(v.position->z, 0.0f, static_cast<float>(max_depth_setpoint_m()));
     if (!yaw_sp && v.attitude) yaw_sp = v.attitude->yaw;
     next_resend = st.now();
     run_until([] { return true; }, 0.0);
