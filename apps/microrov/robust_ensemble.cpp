@@ -36,6 +36,7 @@ Setup resolve(const EnsembleArgs& a) {
   // a larger campaign is several runs with other --ensemble-seed values.
   if (a.size > max_ensemble)
     throw InputError(fmt::format("--ensemble: {} vehicles; at most {} in one run (split it over --ensemble-seed values)", a.size, max_ensemble));
+  check_range(a.threads, 0, 1024, "--threads");  // each thread flies one sample at a time: more than cores only costs memory
   Setup s;
   s.nominal = a.config.empty() ? vehicle::default_params() : vehicle::load_config(a.config);
   s.vehicle_source = a.config.empty() ? "<built-in microrov.toml>" : a.config;

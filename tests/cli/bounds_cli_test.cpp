@@ -37,6 +37,7 @@ TEST(Bounds, CountsAreBounded) {
   expect_bad_input("reproduce --out " + out + " --runs 1000000", "--runs: 1e+06 is outside 1 .. 10000");
   expect_bad_input("reproduce --out " + out + " --mprl-steps 100000", "--mprl-steps: 100000 is outside 5 .. 400");
   expect_bad_input("reproduce --out " + out + " --decimate 1e6", "--decimate");
+  expect_bad_input("robust --ensemble 2 --threads 100000", "--threads: 100000 is outside 0 .. 1024");
   const std::string csv = write_text(scratch_dir("microrov_bounds_"), "id.csv", "t,u,y\n0,0,0\n0.1,1,0\n0.2,1,1\n");
   expect_bad_input("identify --data " + csv + " --model arx --orders 1,1,1 --input u --output y --max-iterations 2000000000", "--max-iterations: 2e+09 is outside 0 .. 10000");
   expect_bad_input("identify --data " + csv + " --model arx --orders 1,1,1 --input u --output y --max-lag 100000", "--max-lag: 100000 is outside 1 .. 10000");
