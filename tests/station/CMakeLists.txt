@@ -1,5 +1,5 @@
 add_executable(station_tests station_test.cpp dashboard_test.cpp survey_test.cpp gains_file_test.cpp command_limits_test.cpp
-                             mission_test.cpp)
+                             mission_test.cpp mission_soak_test.cpp)
 target_link_libraries(station_tests PRIVATE microrov::station microrov::sysid microrov::fil microrov::report PkgConfig::HTTPLIB
                                             GTest::gtest_main)
 target_compile_definitions(station_tests PRIVATE MICROROV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -67,7 +67,7 @@ else()
                        COMMAND ${MICROROV_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
                                -I${PROJECT_SOURCE_DIR}/include -I${PROJECT_SOURCE_DIR}/firmware -DTOML_HEADER_ONLY=0 -DTOML_SHARED_LIB=1
                                ${mission_fuzz_sources} $<TARGET_FILE:tomlplusplus::tomlplusplus> $<TARGET_FILE:fmt::fmt> -o ${mission_fuzz_exe}
-                       DEPENDS ${mission_fuzz_sources} ${station_headers} ${PROJECT_SOURCE_DIR}/firmware/logic/params.hpp
+                       DEPENDS ${mission_fuzz_sources} ${CMAKE_CURRENT_SOURCE_DIR}/mission_invariants.hpp ${station_headers} ${PROJECT_SOURCE_DIR}/firmware/logic/params.hpp
                        COMMENT "clang++ station_mission_fuzz (libFuzzer)" VERBATIM)
     add_custom_target(station_mission_fuzzer ALL DEPENDS ${mission_fuzz_exe})
   else()
