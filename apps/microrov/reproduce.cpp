@@ -36,6 +36,7 @@ void run(ReproduceArgs a) {
   if (s.mprl_steps < 5) throw InputError("--mprl-steps: at least 5");
   check_range(static_cast<double>(s.decimate), 1, 1000, "--decimate");
   check_range(s.mprl_steps, 5, 400, "--mprl-steps");  // as design's --grid
+  check_range(static_cast<double>(s.ensemble), 0, 1000000, "--ensemble");  // as robust --ensemble
   s.peers = !a.no_peers;
   s.figures = !a.no_figures;
   namespace fs = std::filesystem;

@@ -23,6 +23,7 @@ void run(const SurveyArgs& a) {
   station::SurveyOptions o = a.opt;
   o.figures = !a.no_figures;
   if (!(o.bin_m > 0.0)) throw InputError("--bin: must be > 0 m");
+  check_range(o.bin_m, 0.001, 30.0, "--bin", "m");  // a bin index per depth / bin: finer than 1 mm overflows it
   check_range(o.settle_s, 0.0, 86400.0, "--settle", "s");
   if (!(o.settle_tolerance_m > 0.0)) throw InputError("--settle-tolerance: must be > 0 m");
   station::SurveyResult r;

@@ -19,6 +19,7 @@ TEST(Bounds, DurationsAreFiniteAndBounded) {
   expect_bad_input("fil --scenario 1 --out " + out + " --duration inf", "--duration: inf is not a finite number");
   expect_bad_input("fil --scenario 1 --out " + out + " --duration 1e9", "--duration: 1e+09 s is outside 0 .. 86400 s");
   expect_bad_input("survey " + out + " --settle 1e99", "--settle: 1e+99 s is outside 0 .. 86400 s");
+  expect_bad_input("survey " + out + " --bin 1e-300", "--bin: 1e-300 m is outside 0.001 .. 30 m");
   expect_bad_input("analyze --num 1 --den 1,1 --horizon 1e9", "--horizon: 1e+09 s is outside 0 .. 3600 s");
   expect_bad_input("reproduce --out " + out + " --horizon inf", "--horizon: inf is not a finite number");
   expect_bad_input("reproduce --out " + out + " --horizon 1e5", "--horizon: 100000 s is outside 0 .. 3600 s");
@@ -37,6 +38,7 @@ TEST(Bounds, CountsAreBounded) {
   expect_bad_input("reproduce --out " + out + " --runs 1000000", "--runs: 1e+06 is outside 1 .. 10000");
   expect_bad_input("reproduce --out " + out + " --mprl-steps 100000", "--mprl-steps: 100000 is outside 5 .. 400");
   expect_bad_input("reproduce --out " + out + " --decimate 1e6", "--decimate");
+  expect_bad_input("reproduce --out " + out + " --ensemble 2000000", "--ensemble: 2e+06 is outside 0 .. 1e+06");
   expect_bad_input("robust --ensemble 2 --threads 100000", "--threads: 100000 is outside 0 .. 1024");
   const std::string csv = write_text(scratch_dir("microrov_bounds_"), "id.csv", "t,u,y\n0,0,0\n0.1,1,0\n0.2,1,1\n");
   expect_bad_input("identify --data " + csv + " --model arx --orders 1,1,1 --input u --output y --max-iterations 2000000000", "--max-iterations: 2e+09 is outside 0 .. 10000");
