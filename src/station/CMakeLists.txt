@@ -1,12 +1,14 @@
 # The ground station: transports (serial port, the emulated firmware, the native simulator
 # speaking MAVLink), the link, logs and missions, and the FIL scenarios flown through it.
 add_library(microrov_station
+  command_limits.cpp
   dead_reckoning.cpp
   fil_scenario.cpp
   fil_transport.cpp
   gains_file.cpp
   live_state.cpp
   mission.cpp
+  mission_run.cpp
   serial_transport.cpp
   sim_transport.cpp
   station.cpp

@@ -3,9 +3,13 @@
 #include <fmt/core.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <utility>
+
+#include "microrov/station/command_limits.hpp"
 
 namespace microrov::station {
 
@@ -67,6 +71,11 @@ class Reader {
     g.axis = axis.get<std::string>();
     g.kp = number(f.kp);
     g.ki = number(f.ki);
+    // The vehicle's range for them (HV_KP, ...): refused here, not by the vehicle mid-mission.
+    const std::string p = g.axis == "heave" ? "HV_" : "YAW_";
+    const std::pair<const char*, std::string> checks[] = {{f.kp, param_error(p + "KP", g.kp)}, {f.ki, param_error(p + "KI", g.ki)}};
+    for (const auto& [key, why] : checks)
+      if (!why.empty()) fail(fmt::format("key '{}': {}", key, why));
     return g;
   }
 
@@ -86,6 +95,8 @@ class Reader {
 GainsFile load_gains_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open for reading");
+  // A device or a pipe (/dev/zero, /dev/stdin) would be read for ever.
+  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": not a regular file");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
