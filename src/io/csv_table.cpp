@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <sstream>
+
+#include "microrov/io/read_file.hpp"
 
 namespace microrov::io {
 
@@ -50,12 +50,11 @@ bool comment_line(std::string_view line, char comment) {
 CsvTable CsvTable::read(const std::string& path, const CsvReadOptions& opt) {
   CsvTable t;
   t.path_ = path;
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw CsvError(path + ": cannot open for reading");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  if (f.bad()) throw CsvError(path + ": read failed");
-  t.text_ = std::make_unique<std::string>(ss.str());
+  try {
+    t.text_ = std::make_unique<std::string>(read_file(path));
+  } catch (const std::runtime_error& e) {
+    throw CsvError(e.what());
+  }
   std::string_view all(*t.text_);
   if (all.substr(0, 3) == "\xEF\xBB\xBF") all.remove_prefix(3);  // UTF-8 byte-order mark
 
@@ -69,8 +68,15 @@ CsvTable CsvTable::read(const std::string& path, const CsvReadOptions& opt) {
     if (blank_line(line)) continue;
     if (!have_header) {
       if (comment_line(line, opt.comment)) continue;
-      for (std::string_view h : split_fields(line, opt.delimiter)) t.header_.emplace_back(h);
       t.header_line_ = line_no;
+      for (std::string_view h : split_fields(line, opt.delimiter)) {
+        // A name twice would leave it to the reader which column is meant: the header is wrong.
+        const auto same = std::find(t.header_.begin(), t.header_.end(), h);
+        if (same != t.header_.end())
+          throw CsvError(t.where_header() + "column '" + std::string(h) + "' appears twice in the header (fields " +
+                         std::to_string(same - t.header_.begin() + 1) + " and " + std::to_string(t.header_.size() + 1) + ")");
+        t.header_.emplace_back(h);
+      }
       have_header = true;
       continue;
     }
@@ -95,13 +101,9 @@ std::string CsvTable::header_list() const {
 }
 
 std::optional<std::size_t> CsvTable::find(const std::string& name) const {
-  std::optional<std::size_t> found;
-  for (std::size_t i = 0; i < header_.size(); ++i) {
-    if (header_[i] != name) continue;
-    if (found) throw CsvError(where_header() + "column '" + name + "' appears twice in the header");
-    found = i;
-  }
-  return found;
+  const auto it = std::find(header_.begin(), header_.end(), name);
+  if (it == header_.end()) return std::nullopt;
+  return static_cast<std::size_t>(it - header_.begin());
 }
 
 std::size_t CsvTable::require(const std::string& name, const std::string& hint) const {
@@ -110,18 +112,22 @@ std::size_t CsvTable::require(const std::string& name, const std::string& hint) 
   return *c;
 }
 
+std::string CsvTable::where_field(std::size_t row, std::size_t column) const {
+  return where_row(row) + "column '" + header_[column] + "' (field " + std::to_string(column + 1) + ")";
+}
+
 std::vector<double> CsvTable::numbers(std::size_t column, EmptyField empty) const {
   std::vector<double> out;
   out.reserve(rows_.size());
   for (std::size_t r = 0; r < rows_.size(); ++r) {
     const std::string_view s = rows_[r].fields[column];
-    auto loc = [&] { return where_row(r) + "column '" + header_[column] + "' (field " + std::to_string(column + 1) + ")"; };
+    auto loc = [&] { return where_field(r, column); };
     if (s.empty()) {
       if (empty == EmptyField::nan) {
         out.push_back(std::numeric_limits<double>::quiet_NaN());
         continue;
       }
-      throw CsvError(loc() + " is empty");
+      throw CsvError(loc() + " is empty (a missing value)");
     }
     double v = 0.0;
     const char* first = s.data();
@@ -134,6 +140,18 @@ std::vector<double> CsvTable::numbers(std::size_t column, EmptyField empty) cons
     out.push_back(v);
   }
   return out;
+}
+
+std::vector<double> CsvTable::integers(std::size_t column, long lo, long hi, EmptyField empty) const {
+  std::vector<double> v = numbers(column, empty);
+  for (std::size_t r = 0; r < v.size(); ++r) {
+    if (std::isnan(v[r])) continue;  // empty, and allowed
+    // Range-checked before anyone converts it: a double beyond an int's range has no int.
+    if (v[r] != std::floor(v[r]) || v[r] < static_cast<double>(lo) || v[r] > static_cast<double>(hi))
+      throw CsvError(where_field(r, column) + ": '" + std::string(field(r, column)) + "' is not an integer from " +
+                     std::to_string(lo) + " to " + std::to_string(hi));
+  }
+  return v;
 }
 
 }  // namespace microrov::io

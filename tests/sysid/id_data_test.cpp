@@ -78,7 +78,7 @@ TEST(ReadCsv, BadDataNamesFileLineAndColumn) {
   EXPECT_EQ(error_of([&] { read_csv(p, {"u"}, "y"); }), p + ":4: column 'u' (field 2): 'abc' is not a number");
 
   p = write("empty.csv", hdr + "0,1,2\n0.1,1,\n");
-  EXPECT_EQ(error_of([&] { read_csv(p, {"u"}, "y"); }), p + ":3: column 'y' (field 3) is empty");
+  EXPECT_EQ(error_of([&] { read_csv(p, {"u"}, "y"); }), p + ":3: column 'y' (field 3) is empty (a missing value)");
 
   p = write("nan.csv", hdr + "0,1,2\n0.1,nan,2\n");
   EXPECT_EQ(error_of([&] { read_csv(p, {"u"}, "y"); }), p + ":3: column 'u' (field 2): 'nan' is not a finite number");

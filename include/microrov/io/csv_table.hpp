@@ -30,12 +30,12 @@ enum class EmptyField { error, nan };
 
 // The file's text split into a header and rows of fields. Accepted: a UTF-8 byte-order mark,
 // CRLF line ends, comment lines and blank lines before the header, blank lines between rows,
-// blanks around fields and double quotes around a whole field. Every row must have as many
-// fields as the header.
+// blanks around fields, double quotes around a whole field and a '+' before a number. Every
+// column name appears once, and every row has as many fields as the header.
 class CsvTable {
  public:
-  // Throws CsvError for a file that cannot be read, has no header row, or a row with the wrong
-  // number of fields.
+  // Throws CsvError for a file that cannot be read (or is a directory), has no header row, a
+  // name twice in the header, or a row with the wrong number of fields.
   static CsvTable read(const std::string& path, const CsvReadOptions& opt = {});
 
   const std::string& path() const { return path_; }
@@ -48,9 +48,10 @@ class CsvTable {
   // "file:line: " of a row, of the header, or of the file ("file: ").
   std::string where_row(std::size_t row) const;
   std::string where_header() const;
+  // "file:line: column 'x' (field n)" of one field.
+  std::string where_field(std::size_t row, std::size_t column) const;
 
-  // The column of that name; nullopt if there is none. Throws CsvError for a name the header
-  // holds twice.
+  // The column of that name; nullopt if there is none.
   std::optional<std::size_t> find(const std::string& name) const;
   // As find, but throws CsvError "file:line: no column 'x' (the header has: a, b)" plus hint
   // (e.g. "; give ..." ) when there is none.
@@ -60,8 +61,12 @@ class CsvTable {
 
   // Every row's field of a column as a number. Throws CsvError "file:line: column 'x' (field n):
   // 'abc' is not a number" (also for NaN and Inf: "is not a finite number"), and for an empty
-  // field unless empty is EmptyField::nan.
+  // field "... is empty (a missing value)" unless empty is EmptyField::nan.
   std::vector<double> numbers(std::size_t column, EmptyField empty = EmptyField::error) const;
+  // As numbers, for a column of integers from lo to hi (a status, a count): throws CsvError
+  // "...: '2.5' is not an integer from 0 to 3" otherwise, so that no caller converts a value
+  // out of an int's range. An allowed empty field is NaN.
+  std::vector<double> integers(std::size_t column, long lo, long hi, EmptyField empty = EmptyField::error) const;
 
  private:
   struct Row {
