@@ -14,6 +14,8 @@
 #include <stdexcept>
 
 #include "microrov/io/atomic_file.hpp"
+#include "microrov/io/json_text.hpp"
+#include "microrov/io/read_file.hpp"
 #include "microrov/station/station.hpp"
 #include "microrov/vehicle/record.hpp"
 
@@ -42,8 +44,16 @@ const std::vector<std::string>& survey_columns() {
   return c;
 }
 
-// An empty field for a value the vehicle did not give.
+// An empty field for a value the vehicle did not give, or gave as NaN or Inf: the CSV's one
+// "missing" (the readers take it as such; `nan` or `inf` in a field they refuse).
 std::string field(std::optional<double> v) { return v && std::isfinite(*v) ? fmt::format(",{:.9g}", *v) : std::string(","); }
+
+// The tlog's 64-bit big-endian time.
+std::uint64_t big_endian_u64(const std::uint8_t* b) {
+  std::uint64_t v = 0;
+  for (int i = 0; i < 8; ++i) v = v << 8 | b[i];
+  return v;
+}
 }  // namespace
 
 TelemetryLog::TelemetryLog(const std::string& dir, bool with_truth, const std::string& prefix)
@@ -54,15 +64,17 @@ TelemetryLog::TelemetryLog(const std::string& dir, bool with_truth, const std::s
   open_set();
 }
 
-TelemetryLog::~TelemetryLog() {
+TelemetryLog::~TelemetryLog() { close_files(); }
+
+void TelemetryLog::close_files() {
   if (csv_) std::fclose(csv_);
-  if (tlog_) std::fclose(tlog_);
+  if (tlog_ >= 0) ::close(tlog_);
+  csv_ = nullptr;
+  tlog_ = -1;
 }
 
 void TelemetryLog::open_set() {
-  if (csv_) std::fclose(csv_);
-  if (tlog_) std::fclose(tlog_);
-  csv_ = tlog_ = nullptr;
+  close_files();
   const std::time_t now = std::time(nullptr);
   std::tm tm{};
   ::localtime_r(&now, &tm);
@@ -77,8 +89,8 @@ void TelemetryLog::open_set() {
       if (errno == EEXIST) continue;
       throw std::runtime_error(c + ": cannot create: " + std::strerror(errno));
     }
-    tlog_ = create_new(t);
-    if (!tlog_) throw std::runtime_error(t + ": cannot create: " + std::strerror(errno));
+    tlog_ = ::open(t.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_APPEND, 0644);
+    if (tlog_ < 0) throw std::runtime_error(t + ": cannot create: " + std::strerror(errno));
     csv_path_ = c;
     tlog_path_ = t;
   }
@@ -115,18 +127,19 @@ void TelemetryLog::sample(const VehicleState& v, const std::optional<vehicle::Tr
   if (t < last_t_) open_set();  // the vehicle restarted: a new log, the old one kept whole
   if (t == last_t_) return;
   last_t_ = t;
-  std::string row = fmt::format("{:.3f},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", t, v.position->z,
-                                v.attitude->yaw, v.named.at("depth_sp"), v.named.at("yaw_sp"), v.named.at("u_heave"),
-                                v.named.at("u_yaw"), v.attitude->yawspeed);
+  std::string row = fmt::format("{:.3f}", t);
+  for (const double x : {double(v.position->z), double(v.attitude->yaw), double(v.named.at("depth_sp")), double(v.named.at("yaw_sp")),
+                         double(v.named.at("u_heave")), double(v.named.at("u_yaw")), double(v.attitude->yawspeed)})
+    row += field(x);
   row += field(v.servo ? std::optional<double>((v.servo->servo_raw[1] + v.servo->servo_raw[2]) / 2.0 - 1500.0) : std::nullopt);
   row += field(v.track ? std::optional<double>(v.track->north_m) : std::nullopt);
   row += field(v.track ? std::optional<double>(v.track->east_m) : std::nullopt);
   row += field(v.turbidity_ntu ? std::optional<double>(*v.turbidity_ntu) : std::nullopt);
   row += fmt::format(",{}", static_cast<int>(v.turbidity_status));
   if (with_truth_ && truth) {
-    row += fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", truth->depth_m, truth->yaw_rad,
-                       truth->heave_velocity_m_s, truth->yaw_rate_rad_s, truth->thrust_vertical_n, truth->thrust_left_n,
-                       truth->thrust_right_n, truth->north_m, truth->east_m);
+    for (const double x : {truth->depth_m, truth->yaw_rad, truth->heave_velocity_m_s, truth->yaw_rate_rad_s, truth->thrust_vertical_n,
+                           truth->thrust_left_n, truth->thrust_right_n, truth->north_m, truth->east_m})
+      row += field(x);
     row += field(true_turbidity_ntu);
   } else if (with_truth_) {
     static const std::size_t truth_columns = columns(true).size() - columns(false).size();
@@ -139,33 +152,55 @@ void TelemetryLog::sample(const VehicleState& v, const std::optional<vehicle::Tr
 }
 
 void TelemetryLog::raw(const std::uint8_t* frame, std::size_t n) {
-  if (!tlog_) return;
-  const double now = wall_s();
-  const auto us = static_cast<std::uint64_t>(std::llround(now * 1e6));
-  std::uint8_t stamp[8];
-  for (int i = 0; i < 8; ++i) stamp[i] = static_cast<std::uint8_t>(us >> (56 - 8 * i));
-  if (std::fwrite(stamp, 1, 8, tlog_) != 8 || std::fwrite(frame, 1, n, tlog_) != n)
-    throw std::runtime_error(tlog_path_ + ": write failed: " + std::strerror(errno));
-  if (now - last_tlog_flush_ >= 0.1) flush_tlog();
+  if (tlog_ < 0) return;
+  // The time and the frame in one buffer and one write(): a station killed at any instant leaves
+  // whole records (a buffered stream would hand the file a record in two pieces).
+  std::uint8_t record[8 + tlog_max_frame];
+  if (n > tlog_max_frame) throw std::invalid_argument(tlog_path_ + ": a frame of " + std::to_string(n) + " bytes is not MAVLink");
+  const auto us = static_cast<std::uint64_t>(std::llround(wall_s() * 1e6));
+  for (int i = 0; i < 8; ++i) record[i] = static_cast<std::uint8_t>(us >> (56 - 8 * i));
+  std::memcpy(record + 8, frame, n);
+  std::size_t done = 0;
+  while (done < 8 + n) {
+    const ssize_t w = ::write(tlog_, record + done, 8 + n - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) throw std::runtime_error(tlog_path_ + ": write failed: " + std::strerror(errno));
+    done += static_cast<std::size_t>(w);
+  }
 }
 
-void TelemetryLog::flush_tlog() {
-  if (tlog_ && std::fflush(tlog_) != 0) throw std::runtime_error(tlog_path_ + ": write failed: " + std::strerror(errno));
-  last_tlog_flush_ = wall_s();
+Tlog read_tlog(const std::string& path) {
+  const std::string bytes = io::read_file(path);
+  const auto* b = reinterpret_cast<const std::uint8_t*>(bytes.data());
+  Tlog log;
+  std::size_t at = 0;
+  while (at < bytes.size()) {
+    const std::size_t left = bytes.size() - at;
+    // The frame's length from its header: v2 (0xFD, 12 bytes incl. CRC, 13 more if signed) or v1.
+    std::size_t frame = 0;
+    if (left > 10 && b[at + 8] == 0xFD) frame = 12 + b[at + 9] + ((b[at + 10] & 0x01) ? 13 : 0);
+    else if (left > 9 && b[at + 8] == 0xFE) frame = 8 + b[at + 9];
+    else if (left > 8 && b[at + 8] != 0xFD && b[at + 8] != 0xFE)
+      throw std::runtime_error(path + ": byte " + std::to_string(at + 8) + ": not the start of a MAVLink frame (a tlog record is an 8-byte time, then a frame)");
+    if (frame == 0 || left < 8 + frame) {
+      log.torn_bytes = left;  // the last record, cut by a kill: skipped
+      break;
+    }
+    log.records.push_back({big_endian_u64(b + at), std::vector<std::uint8_t>(b + at + 8, b + at + 8 + frame)});
+    at += 8 + frame;
+  }
+  return log;
 }
 
 void TelemetryLog::event(double t, const std::string& what) { events_.push_back({{"t", t}, {"event", what}}); }
 
 nlohmann::json TelemetryLog::close(const nlohmann::json& metadata) {
-  flush_tlog();
   nlohmann::json j = metadata;
   j["files"] = files_;
   j["csv_rows"] = rows_;
   j["events"] = events_;
-  io::write_file_atomically(dir_ + "/" + stem_ + ".json", j.dump(2) + "\n");
-  if (csv_) std::fclose(csv_);
-  if (tlog_) std::fclose(tlog_);
-  csv_ = tlog_ = nullptr;
+  io::write_file_atomically(dir_ + "/" + stem_ + ".json", io::json_text(j) + "\n");
+  close_files();
   return j;
 }
 

@@ -1,4 +1,4 @@
-add_executable(station_tests station_test.cpp dashboard_test.cpp survey_test.cpp gains_file_test.cpp)
+add_executable(station_tests station_test.cpp dashboard_test.cpp survey_test.cpp gains_file_test.cpp telemetry_log_test.cpp)
 target_link_libraries(station_tests PRIVATE microrov::station microrov::sysid microrov::fil microrov::report PkgConfig::HTTPLIB
                                             GTest::gtest_main)
 target_compile_definitions(station_tests PRIVATE MICROROV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

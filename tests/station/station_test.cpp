@@ -81,17 +81,15 @@ TEST(StationSim, ScenarioOneMissionCompletesAndTheLogFeedsIdentification) {
   EXPECT_EQ(d.y.size(), log.rows());
   const sysid::IdData truth = sysid::read_csv(log.csv_path(), {"u_heave"}, "depth_true_m");
   EXPECT_NEAR(truth.y.back(), 1.0, 0.05);
-  // The tlog: 8-byte time then a frame, every record.
-  std::ifstream in(log.tlog_path(), std::ios::binary);
-  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
-  std::size_t at = 0, frames = 0;
-  while (at + 8 + link::header_len <= bytes.size()) {
-    ASSERT_EQ(bytes[at + 8], link::stx) << at;
-    at += 8 + link::header_len + bytes[at + 9] + link::checksum_len;
-    ++frames;
+  // The tlog: 8-byte time then a frame, every record, none torn.
+  const Tlog tlog = read_tlog(log.tlog_path());
+  EXPECT_EQ(tlog.torn_bytes, 0u);
+  for (const TlogRecord& rec : tlog.records) {
+    ASSERT_GE(rec.frame.size(), link::header_len + link::checksum_len);
+    ASSERT_EQ(rec.frame[0], link::stx);
+    ASSERT_EQ(rec.frame.size(), link::header_len + rec.frame[1] + link::checksum_len);
   }
-  EXPECT_EQ(at, bytes.size());
-  EXPECT_GT(frames, l.frames);  // received and sent
+  EXPECT_GT(tlog.records.size(), l.frames);  // received and sent
   EXPECT_TRUE(fs::exists(dir + "/log/" + fs::path(log.csv_path()).stem().string() + ".json"));
 }
 

@@ -8,8 +8,10 @@
 // simulated), STEM.tlog
 // (every MAVLink frame either way, each after its 64-bit big-endian UNIX time in microseconds:
 // the tlog convention of MAVProxy and QGroundControl) and, when the run ends, STEM.json (what
-// ran, the link statistics and the events). The CSV is flushed after every row and the tlog at
-// least every 100 ms, so a killed station loses at most the last 100 ms.
+// ran, the link statistics and the events; vehicle text that is not UTF-8 is stored with
+// U+FFFD). A value the vehicle did not give, or gave as NaN or Inf, is an empty CSV field. The
+// CSV is flushed after every row and each tlog record goes to the file whole, in one write(), so
+// a killed station loses nothing it logged; read_tlog skips a torn last record of other writers.
 #pragma once
 
 #include <cstdint>
@@ -25,6 +27,23 @@
 namespace microrov::station {
 
 struct VehicleState;
+
+// The longest MAVLink frame: a v2 header, 255 bytes of payload, the CRC and a signature.
+constexpr std::size_t tlog_max_frame = 10 + 255 + 2 + 13;
+
+struct TlogRecord {
+  std::uint64_t time_us = 0;  // UNIX time of the frame
+  std::vector<std::uint8_t> frame;
+};
+
+struct Tlog {
+  std::vector<TlogRecord> records;
+  std::size_t torn_bytes = 0;  // a last record cut short (a writer killed mid-record), skipped
+};
+
+// Reads a tlog (ours or another tool's: v1 and v2 frames, signed or not). Throws
+// std::runtime_error naming the file and byte offset for a record that does not start a frame.
+Tlog read_tlog(const std::string& path);
 
 class TelemetryLog {
  public:
@@ -53,15 +72,14 @@ class TelemetryLog {
 
  private:
   void open_set();
-  void flush_tlog();
+  void close_files();
 
   std::string dir_, prefix_, csv_path_, tlog_path_, stem_;
   bool with_truth_;
   std::FILE* csv_ = nullptr;
-  std::FILE* tlog_ = nullptr;
+  int tlog_ = -1;  // a file descriptor: records are written unbuffered
   std::size_t rows_ = 0;
   double last_t_ = -1.0;
-  double last_tlog_flush_ = 0.0;
   std::vector<std::string> files_;
   nlohmann::json events_ = nlohmann::json::array();
 };
