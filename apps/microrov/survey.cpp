@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli_support.hpp"
+#include "microrov/io/json_text.hpp"
 #include "microrov/station/survey.hpp"
 
 namespace microrov::cli {
@@ -32,7 +33,7 @@ void run(const SurveyArgs& a) {
     throw InputError(e.what());
   }
   if (a.json) {
-    std::cout << r.summary.dump(2) << "\n";
+    std::cout << io::json_text(r.summary) << "\n";
     return;
   }
   fmt::print("{}: {} rows, {} turbidity readings, {} at a rail, {} below the sensor's zero, {} without a reading; track {:.1f} m\n",

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -13,6 +12,8 @@
 #include "finite_or_null.hpp"
 #include "microrov/io/atomic_file.hpp"
 #include "microrov/io/csv_table.hpp"
+#include "microrov/io/json_text.hpp"
+#include "microrov/io/read_file.hpp"
 #include "microrov/report/figure.hpp"
 #include "microrov/vehicle/record.hpp"
 
@@ -22,8 +23,11 @@ namespace {
 
 constexpr double na = std::numeric_limits<double>::quiet_NaN();
 
-// The log's columns by name; an empty field is NaN (the log's "no value").
+// The log's columns by name (io::CsvTable: comment and blank lines before the header are
+// skipped); only the columns the survey uses are parsed, an empty field is NaN (the log's "no
+// value"). The table is kept for the messages that name a row's line.
 struct LogTable {
+  io::CsvTable table;
   std::map<std::string, std::vector<double>> columns;
   std::size_t rows = 0;
   const std::vector<double>* find(const std::string& name) const {
@@ -32,19 +36,29 @@ struct LogTable {
   }
 };
 
-// The log's columns by name (io::CsvTable: comment and blank lines before the header are
-// skipped); only the columns the survey uses are parsed, an empty field is NaN.
 LogTable read_log(const std::string& path) {
-  const io::CsvTable table = io::CsvTable::read(path);
-  static const char* required[] = {"t", "depth_m", "depth_sp_m", "north_m", "east_m", "turbidity_ntu", "turbidity_status"};
+  LogTable t{io::CsvTable::read(path), {}, 0};
+  const io::CsvTable& table = t.table;
+  static const char* required[] = {"t", "depth_m", "depth_sp_m", "north_m", "east_m", "turbidity_ntu"};
   static const char* optional[] = {"north_true_m", "east_true_m", "turbidity_true_ntu"};
-  LogTable t;
-  for (const char* r : required) t.columns[r] = table.numbers(table.require(r, " (a `microrov station` log is expected)"), io::EmptyField::nan);
+  const std::string hint = " (a `microrov station` log is expected)";
+  for (const char* r : required) t.columns[r] = table.numbers(table.require(r, hint), io::EmptyField::nan);
+  // 0 reading, 1 rail, 2 no reading, 3 below zero; empty: no reading.
+  t.columns["turbidity_status"] = table.integers(table.require("turbidity_status", hint), 0, 3, io::EmptyField::nan);
   for (const char* o : optional)
     if (const auto c = table.find(o)) t.columns[o] = table.numbers(*c, io::EmptyField::nan);
   t.rows = table.rows();
   if (t.rows == 0) throw std::runtime_error(path + ": no rows after the header");
   return t;
+}
+
+// The profile's bin of a depth; throws naming the row for a depth no bin can hold (a long has
+// no room for it: the log is not of this world).
+long depth_bin(const io::CsvTable& table, std::size_t row, double z, double bin_m) {
+  const double k = std::round(z / bin_m);
+  if (!(std::abs(k) < 1e15))
+    throw std::runtime_error(table.where_row(row) + "column 'depth_m': " + fmt::format("{:g}", z) + " m is beyond any depth");
+  return static_cast<long>(k);
 }
 
 std::string num(double v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : std::string(); }
@@ -106,7 +120,7 @@ SurveyResult make_survey(const std::string& log_csv, const std::string& out_dir,
       distance[i] = run;
     }
     csv += fmt::format("{},{},{},{},{},{}\n", num(t[i]), num(x[i]), num(y[i]), num(z[i]), ok ? num(ntu[i]) : std::string(),
-                       std::isfinite(status[i]) ? static_cast<int>(status[i]) : 2);
+                       std::isnan(status[i]) ? 2 : static_cast<int>(status[i]));  // 0 to 3, checked by read_log
   }
   r.track_length_m = run;
   io::write_file_atomically(out_dir + "/survey.csv", csv);
@@ -119,7 +133,7 @@ SurveyResult make_survey(const std::string& log_csv, const std::string& out_dir,
     if (i == 0 || !(z_sp[i] == z_sp[i - 1])) sp_since = t[i];
     const bool settled = std::isfinite(z_sp[i]) && t[i] - sp_since >= opt.settle_s && std::abs(z[i] - z_sp[i]) <= opt.settle_tolerance_m;
     if (settled && status[i] == 0.0 && std::isfinite(ntu[i]) && std::isfinite(z[i]))
-      bins[std::lround(z[i] / opt.bin_m)].push_back(i);
+      bins[depth_bin(log.table, i, z[i], opt.bin_m)].push_back(i);
   }
   std::vector<double> profile_errors;
   std::string pcsv = truth ? "depth_m,n,mean_ntu,std_ntu,true_mean_ntu\n" : "depth_m,n,mean_ntu,std_ntu\n";
@@ -154,9 +168,9 @@ SurveyResult make_survey(const std::string& log_csv, const std::string& out_dir,
   j["generator"] = "microrov survey 0.1.0";
   j["log"] = log_csv;
   const std::filesystem::path sidecar = std::filesystem::path(log_csv).replace_extension(".json");
-  if (std::ifstream side(sidecar); side) {
+  if (std::filesystem::is_regular_file(sidecar)) {
     // The run's seed, transport and mission, as the station recorded them.
-    const nlohmann::json meta = nlohmann::json::parse(side, nullptr, false);
+    const nlohmann::json meta = nlohmann::json::parse(io::read_file(sidecar.string()), nullptr, false);
     if (meta.is_object())
       for (const char* k : {"seed", "transport", "mission", "completed"})
         if (meta.contains(k)) j["run"][k] = meta[k];
@@ -290,7 +304,7 @@ SurveyResult make_survey(const std::string& log_csv, const std::string& out_dir,
     for (const std::string& file : {f.svg, f.png}) drawn.push_back(std::filesystem::path(file).filename().string());
   if (!drawn.empty()) j["figures"] = drawn;
   // survey.json before the figures are drawn: the numbers are kept when they cannot be.
-  io::write_file_atomically(out_dir + "/survey.json", j.dump(2) + "\n");
+  io::write_file_atomically(out_dir + "/survey.json", io::json_text(j) + "\n");
   r.files.push_back("survey.json");
   if (!figures.empty()) report::render(figures, out_dir);
   r.files.insert(r.files.end(), drawn.begin(), drawn.end());

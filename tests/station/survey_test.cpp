@@ -3,6 +3,7 @@
 // the survey steps' grammar.
 #include "microrov/station/survey.hpp"
 
+#include <fmt/core.h>
 #include <gtest/gtest.h>
 #include <cmath>
 #include <algorithm>
@@ -20,6 +21,7 @@
 #include "microrov/station/sim_transport.hpp"
 #include "microrov/station/station.hpp"
 #include "microrov/station/telemetry_log.hpp"
+#include "microrov/sysid/id_data.hpp"
 #include "microrov/vehicle/dynamics.hpp"
 #include "microrov/vehicle/turbidity.hpp"
 #include "test_files.hpp"
@@ -286,6 +288,13 @@ TEST(Survey, BadLogsAreRefusedWithTheirLine) {
       {header + "0,1,1,0,0,nan,0\n", "bad.csv:2: column 'turbidity_ntu' (field 6): 'nan' is not a finite number"},
       // Comment lines before the header shift the lines the messages name.
       {"# pool test\n\n" + header + "0,1,1,0,0,5,0\n0.1,1,1,0,0,x,0\n", "bad.csv:5: column 'turbidity_ntu' (field 6): 'x' is not a number"},
+      // A status is one of four: no double beyond an int's range is converted to one.
+      {header + "0,1,1,0,0,5,1e308\n", "bad.csv:2: column 'turbidity_status' (field 7): '1e308' is not an integer from 0 to 3"},
+      {header + "0,1,1,0,0,5,0\n0.1,1,1,0,0,5,2.5\n", "bad.csv:3: column 'turbidity_status' (field 7): '2.5' is not an integer from 0 to 3"},
+      // A name twice is refused even when the survey does not use that column.
+      {"t,depth_m,depth_sp_m,north_m,east_m,turbidity_ntu,turbidity_status,u_heave,u_heave\n0,1,1,0,0,5,0,1,2\n",
+       "bad.csv:1: column 'u_heave' appears twice in the header (fields 8 and 9)"},
+      {header + "0,1e300,1e300,0,0,5,0\n6,1e300,1e300,0,0,5,0\n", "bad.csv:3: column 'depth_m': 1e+300 m is beyond any depth"},
   };
   for (const Case& c : cases) {
     const std::string path = write_file(dir + "/bad.csv", c.text);
@@ -299,6 +308,23 @@ TEST(Survey, BadLogsAreRefusedWithTheirLine) {
   EXPECT_THROW(make_survey(dir + "/none.csv", dir + "/out"), std::runtime_error);
   EXPECT_THROW(make_survey(write_file(dir + "/ok.csv", header + "0,1,1,0,0,5,0\n"), dir + "/out", {.bin_m = 0.0}),
                std::invalid_argument);
+}
+
+TEST(Survey, ReadsTheFilesIdentificationReads) {
+  // A byte-order mark, CRLF, quoted fields and '+' signs: one reader (io::CsvTable) for both.
+  const std::string dir = temp_dir("survey-tolerant");
+  std::string text = "\xEF\xBB\xBF# a log passed through a spreadsheet\r\n"
+                     "\"t\",depth_m,depth_sp_m,north_m,east_m,turbidity_ntu,turbidity_status,u_heave\r\n";
+  for (int k = 0; k < 10; ++k)
+    text += fmt::format("\"{:.1f}\",+{:.2f},1,+0,0,\"{}\",{},{}\r\n", 0.1 * k, 1.0 + 0.01 * k, 5 + k % 2, k == 4 ? "" : "+0", k % 3);
+  const std::string log = write_file(dir + "/log.csv", text);
+  const SurveyResult r = make_survey(log, dir + "/out", {.figures = false});
+  EXPECT_EQ(r.rows, 10u);
+  EXPECT_EQ(r.readings, 9u);
+  EXPECT_EQ(r.missing, 1u);  // the empty status: no reading
+  const sysid::IdData d = sysid::read_csv(log, {"u_heave"}, "depth_m");
+  EXPECT_EQ(d.size(), 10u);
+  EXPECT_DOUBLE_EQ(d.y[9], 1.09);
 }
 
 TEST(Mission, SurveyStepsAreCheckedWithTheirLine) {
