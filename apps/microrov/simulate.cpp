@@ -2,10 +2,13 @@
 
 #include <fmt/core.h>
 
+#include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli_support.hpp"
+#include "microrov/io/json_text.hpp"
 #include "microrov/vehicle/config.hpp"
 #include "microrov/vehicle/linear_plant.hpp"
 #include "microrov/vehicle/scenario.hpp"
@@ -31,20 +34,12 @@ struct SimulateArgs {
   bool json = false;
 };
 
-void run(const SimulateArgs& a) {
-  if (a.out.empty()) throw InputError("--out: an output CSV path is required");
-  if (a.duration < 0.0) throw InputError("--duration: must be >= 0 seconds");
-  vehicle::VehicleParams p = a.config.empty() ? vehicle::default_params() : vehicle::load_config(a.config);
-  if (a.ideal_sensors) {
-    p.depth_sensor.enabled = false;
-    p.gyro.enabled = false;
-  }
+// The experiment on this vehicle, as the options ask.
+vehicle::Record fly(const SimulateArgs& a, const vehicle::VehicleParams& p) {
   std::unique_ptr<vehicle::Plant> plant;
   if (a.plant == "nonlinear") plant = std::make_unique<vehicle::Simulator>(p, a.seed);
   else if (a.plant == "paper") plant = std::make_unique<vehicle::LinearPlant>(vehicle::LinearPlant::paper(a.seed, p));
   else throw InputError("--plant: '" + a.plant + "' is not one of nonlinear, paper");
-
-  vehicle::Record rec({"t"});
   if (a.scenario == "open-loop") {
     vehicle::Axis axis;
     if (a.axis == "heave") axis = vehicle::Axis::heave;
@@ -54,26 +49,52 @@ void run(const SimulateArgs& a) {
     o.depth_m = a.depth;
     if (a.duration > 0.0) o.excitation.duration_s = a.duration;
     if (a.amplitude > 0.0) o.excitation.amplitude = a.amplitude;
-    rec = vehicle::run_open_loop(*plant, p, o);
-  } else if (a.scenario == "1" || a.scenario == "2") {
+    return vehicle::run_open_loop(*plant, p, o);
+  }
+  if (a.scenario == "1" || a.scenario == "2") {
     vehicle::ClosedLoopOptions o = vehicle::default_scenario(a.scenario == "1" ? 1 : 2);
     o.heave = parse_gains(a.heave_pi, "--heave-pi", o.heave);
     o.yaw = parse_gains(a.yaw_pi, "--yaw-pi", o.yaw);
     o.heave_to_yaw_ff = a.ff;
     if (a.duration > 0.0) o.duration_s = a.duration;
-    rec = vehicle::run_closed_loop(*plant, p, o);
-  } else {
-    throw InputError("--scenario: '" + a.scenario + "' is not one of 1, 2, open-loop");
+    return vehicle::run_closed_loop(*plant, p, o);
   }
+  throw InputError("--scenario: '" + a.scenario + "' is not one of 1, 2, open-loop");
+}
+
+void run(const SimulateArgs& a) {
+  if (a.out.empty()) throw InputError("--out: an output CSV path is required");
+  if (a.duration < 0.0) throw InputError("--duration: must be >= 0 seconds");
+  if (!(a.depth >= 0.0) || !std::isfinite(a.depth)) throw InputError("--depth: must be a depth >= 0 m");
+  const std::string vehicle_name = a.config.empty() ? "<built-in microrov.toml>" : a.config;
+  vehicle::VehicleParams p = a.config.empty() ? vehicle::default_params() : vehicle::load_config(a.config);
+  if (a.ideal_sensors) {
+    p.depth_sensor.enabled = false;
+    p.gyro.enabled = false;
+  }
+  vehicle::Record rec({"t"});
+  try {
+    rec = fly(a, p);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::invalid_argument& e) {
+    // What this vehicle cannot do (trim at the depth, hold the heading), named with the vehicle.
+    throw InputError(vehicle_name + ": " + e.what());
+  }
+  // A vehicle or gains that make the simulation blow up: refused, not a CSV of empty fields.
+  if (const std::optional<vehicle::NonFiniteValue> bad = rec.first_non_finite())
+    throw InputError(fmt::format("{}: the simulation diverged: {} is {} at t = {:g} s; nothing written (check the vehicle's "
+                                 "parameters and the gains)",
+                                 vehicle_name, bad->column, std::isnan(bad->value) ? "NaN" : bad->value > 0.0 ? "+Inf" : "-Inf",
+                                 rec.column("t")[bad->row]));
   rec.metadata()["seed"] = a.seed;
   rec.metadata()["plant"] = a.plant;
-  rec.metadata()["config"] = a.config.empty() ? "<built-in microrov.toml>" : a.config;
+  rec.metadata()["config"] = vehicle_name;
   rec.metadata()["parameters"] = vehicle::flatten(p);
   rec.metadata()["generator"] = "microrov simulate 0.1.0";
   rec.write(a.out);
   if (a.json) {
-    std::cout << nlohmann::json{{"out", a.out}, {"rows", rec.rows()}, {"columns", rec.columns()}, {"metadata", rec.metadata()}}.dump(2)
-              << "\n";
+    std::cout << io::json_text({{"out", a.out}, {"rows", rec.rows()}, {"columns", rec.columns()}, {"metadata", rec.metadata()}}) << "\n";
   } else {
     fmt::print("wrote {} ({} rows, {:.1f} s) and {}.json\n", a.out, rec.rows(), rec.column("t").back(), a.out);
   }

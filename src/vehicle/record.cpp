@@ -1,11 +1,13 @@
 #include "microrov/vehicle/record.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
 
 #include "microrov/io/atomic_file.hpp"
+#include "microrov/io/json_text.hpp"
 
 namespace microrov::vehicle {
 
@@ -30,6 +32,16 @@ const std::vector<double>& Record::column(const std::string& name) const {
   return data_[it->second];
 }
 
+std::optional<NonFiniteValue> Record::first_non_finite() const {
+  std::vector<bool> applicable(columns_.size());
+  for (std::size_t i = 0; i < columns_.size(); ++i)
+    applicable[i] = std::any_of(data_[i].begin(), data_[i].end(), [](double v) { return !std::isnan(v); });
+  for (std::size_t r = 0; r < rows(); ++r)
+    for (std::size_t i = 0; i < columns_.size(); ++i)
+      if (applicable[i] && !std::isfinite(data_[i][r])) return NonFiniteValue{r, columns_[i], data_[i][r]};
+  return std::nullopt;
+}
+
 const std::vector<std::string>& telemetry_columns() {
   static const std::vector<std::string> c{
       "t",          "depth_m",          "yaw_rad",          "depth_sp_m",      "yaw_sp_rad",
@@ -51,14 +63,14 @@ void Record::write(const std::string& path) const {
     for (std::size_t i = 0; i < columns_.size(); ++i) {
       if (i) out += ',';
       const double v = data_[i][r];
-      if (std::isnan(v)) continue;  // not applicable: empty field
+      if (!std::isfinite(v)) continue;  // not applicable or not a number: an empty field
       std::snprintf(buf, sizeof buf, "%.9g", v);
       out += buf;
     }
     out += '\n';
   }
   io::write_file_atomically(path, out);
-  io::write_file_atomically(path + ".json", meta_.dump(2) + "\n");
+  io::write_file_atomically(path + ".json", io::json_text(meta_) + "\n");
 }
 
 }  // namespace microrov::vehicle

@@ -70,5 +70,29 @@ TEST(SimulateCli, ConfigOverridesAndErrors) {
   EXPECT_NE(r.err.find("--out"), std::string::npos);
 }
 
+TEST(SimulateCli, AVehicleThatCannotFlyIsNamedAndNothingIsWritten) {
+  const std::string out = tmp("refused.csv");
+  std::remove(out.c_str());
+  // A drag no vehicle has: the simulation blows up within a step; no CSV of empty fields.
+  const std::string wild = tmp("wild.toml");
+  std::ofstream(wild) << "[heave]\nquadratic_drag_n_s2_per_m2 = 1e300\n";
+  auto r = run_cli("simulate --scenario 1 --duration 5 --config " + wild + " --out " + out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "microrov: " + wild + ": the simulation diverged: depth_m is NaN at t = 0.02 s; nothing written (check the "
+                   "vehicle's parameters and the gains)\n");
+  EXPECT_FALSE(std::ifstream(out).good());
+  // A vehicle that cannot trim: the message names its file.
+  const std::string heavy = tmp("buoyant.toml");
+  std::ofstream(heavy) << "[heave]\nnet_buoyancy_n = 100\n";
+  r = run_cli("simulate --scenario 1 --config " + heavy + " --out " + out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "microrov: " + heavy + ": trim: the vertical thruster cannot hold this depth\n");
+  // A directory given as the vehicle is refused, not read as the built-in one.
+  r = run_cli("simulate --scenario 1 --config " + ::testing::TempDir() + " --out " + out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "microrov: " + ::testing::TempDir() + ": is a directory, not a file\n");
+  EXPECT_FALSE(std::ifstream(out).good());
+}
+
 }  // namespace
 }  // namespace microrov

@@ -4,6 +4,7 @@ add_executable(vehicle_tests
   config_test.cpp
   dynamics_test.cpp
   fast_step_test.cpp
+  record_test.cpp
   scenario_metrics_test.cpp
   scenario_test.cpp
   simulator_test.cpp

@@ -5,18 +5,27 @@
 #include <initializer_list>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 namespace microrov::vehicle {
 
+// A value that is not finite where a column holds numbers: what a run that diverged leaves.
+struct NonFiniteValue {
+  std::size_t row = 0;
+  std::string column;
+  double value = 0.0;
+};
+
 class Record {
  public:
   explicit Record(std::vector<std::string> columns);
 
   // One row, in column order. A NaN marks "not applicable" (e.g. a setpoint in an open-loop
-  // experiment) and is written as an empty field.
+  // experiment) and is written as an empty field, as is any value that is not finite (the one
+  // "missing" of every CSV the project writes).
   void add_row(std::span<const double> values);
   void add_row(std::initializer_list<double> values) { add_row(std::span<const double>(values.begin(), values.size())); }
   // Room for this many rows, so that a run of known length appends without reallocating.
@@ -25,6 +34,9 @@ class Record {
   const std::vector<std::string>& columns() const { return columns_; }
   std::size_t rows() const { return data_.empty() ? 0 : data_.front().size(); }
   const std::vector<double>& column(const std::string& name) const;
+  // The first NaN or Inf (by row, then column) in a column that is not NaN throughout (a column
+  // NaN throughout is "not applicable"); nullopt when there is none.
+  std::optional<NonFiniteValue> first_non_finite() const;
 
   nlohmann::json& metadata() { return meta_; }
   const nlohmann::json& metadata() const { return meta_; }
