@@ -2,11 +2,11 @@
 
 #include <fmt/core.h>
 
-#include <fstream>
+#include <cmath>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "cli_support.hpp"
+#include "microrov/io/read_file.hpp"
 #include "microrov/vehicle/paper_models.hpp"
 
 namespace microrov::cli {
@@ -27,13 +27,29 @@ std::vector<double> coefficients(const nlohmann::json& j, const std::string& pat
   return v;
 }
 
+// A coefficient this many times the leading one of the denominator is no physical model: the
+// analysis of the loop would overflow to Inf and fail far from the file.
+constexpr double max_coefficient_ratio = 1e100;
+
+void check_scale(const std::vector<double>& c, double lead, const std::string& path, const std::string& file) {
+  for (std::size_t i = 0; i < c.size(); ++i)
+    if (!(std::abs(c[i] / lead) <= max_coefficient_ratio))
+      throw InputError(fmt::format("{}: {}[{}] = {:g} is beyond {:g} times the leading coefficient of the denominator ({:g}): "
+                                   "no physical model, and its analysis would overflow",
+                                   file, path, i, c[i], max_coefficient_ratio, lead));
+}
+
 lti::TransferFunction from_identified(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw InputError("--model: cannot open '" + path + "'");
+  std::string text;
+  try {
+    text = io::read_file(path);
+  } catch (const std::runtime_error& e) {
+    throw InputError(std::string("--model: ") + e.what());
+  }
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(f);
-  } catch (const nlohmann::json::parse_error& e) {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {  // a syntax error or a number beyond a double
     throw InputError(path + ": not JSON (" + std::string(e.what()) + ")");
   }
   const nlohmann::json* c = nullptr;
@@ -43,6 +59,8 @@ lti::TransferFunction from_identified(const std::string& path) {
   const std::vector<double> num = coefficients((*c)["num"], "model.continuous.num", path);
   const std::vector<double> den = coefficients((*c)["den"], "model.continuous.den", path);
   if (den.front() == 0.0) throw InputError(path + ": model.continuous.den has a zero leading coefficient");
+  check_scale(num, den.front(), "model.continuous.num", path);
+  check_scale(den, den.front(), "model.continuous.den", path);
   lti::TransferFunction g(num, den);
   if (!g.is_proper()) throw InputError(path + ": the identified model is improper");
   // A dead time (nk > 1, or poles at z = 0) is part of the model: dropping it would change every
@@ -67,8 +85,13 @@ std::optional<std::string> model_axis(const ModelChoice& m) {
     if (!pm || pm->axis.empty()) return std::nullopt;
     return pm->axis;
   }
-  std::ifstream f(m.model);
-  const nlohmann::json j = nlohmann::json::parse(f, nullptr, false);
+  std::string text;
+  try {
+    text = io::read_file(m.model);
+  } catch (const std::runtime_error&) {
+    return std::nullopt;  // from_identified says why
+  }
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object() || !j.contains("data") || !j["data"].is_object()) return std::nullopt;
   const auto out = j["data"].find("output");
   if (out == j["data"].end() || !out->is_string()) return std::nullopt;

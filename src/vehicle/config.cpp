@@ -2,13 +2,13 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <sstream>
 #include <toml++/toml.h>
 
 #include "config_fields.hpp"
+#include "microrov/io/read_file.hpp"
 #include "microrov/vehicle/simulator.hpp"
 
 namespace microrov::vehicle {
@@ -145,11 +145,13 @@ VehicleParams parse_config(const std::string& text, const std::string& source_na
 }
 
 VehicleParams load_config(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw ConfigError(path + ": cannot open the file");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return parse_config(ss.str(), path);
+  std::string text;
+  try {
+    text = io::read_file(path);  // a directory or an unreadable file named, never read as empty
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(e.what());
+  }
+  return parse_config(text, path);
 }
 
 }  // namespace microrov::vehicle

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <toml++/toml.h>
 
 #include "config_fields.hpp"
+#include "microrov/io/read_file.hpp"
 #include "microrov/vehicle/config.hpp"
 
 namespace microrov::vehicle {
@@ -229,11 +229,13 @@ Uncertainty parse_uncertainty(const std::string& text, const std::string& source
 }
 
 Uncertainty load_uncertainty(const std::string& path, const VehicleParams& nominal) {
-  std::ifstream f(path);
-  if (!f) throw ConfigError(path + ": cannot open the file");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return parse_uncertainty(ss.str(), path, nominal);
+  std::string text;
+  try {
+    text = io::read_file(path);
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(e.what());
+  }
+  return parse_uncertainty(text, path, nominal);
 }
 
 Uncertainty default_uncertainty(const VehicleParams& nominal) {

@@ -96,6 +96,23 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"unknown_subcommand", "frobnicate", "unknown subcommand 'frobnicate'"}),
     [](const ::testing::TestParamInfo<BadInput>& c) { return std::string(c.param.name); });
 
+TEST(AnalyzeCli, AModelFileThatCannotBeAnalysedIsNamed) {
+  const std::string dir = testing::scratch_dir("analyze_cli_model_");
+  const auto model = [&](const std::string& num, const std::string& den) {
+    return testing::write_text(dir, "m.json", R"({"model": {"continuous": {"num": )" + num + R"(, "den": )" + den + "}}}");
+  };
+  // Numbers whose analysis overflows, a number beyond a double, a directory: each names the file.
+  std::string m = model("[1e308]", "[1, 1]");
+  testing::expect_bad_input("analyze --model " + m, m + ": model.continuous.num[0] = 1e+308 is beyond 1e+100 times the leading");
+  m = model("[1, 2]", "[1e-300, 1e300, 1]");
+  testing::expect_bad_input("analyze --model " + m, m + ": model.continuous.num[0] = 1 is beyond 1e+100 times the leading");
+  m = model("[1]", "[1, 1e999]");
+  testing::expect_bad_input("analyze --model " + m, m + ": not JSON (");
+  const std::string sub = dir + "sub.json";
+  std::filesystem::create_directories(sub);
+  testing::expect_bad_input("analyze --model " + sub, "--model: " + sub + ": is a directory, not a file");
+}
+
 TEST(AnalyzeCli, HelpExitsZero) {
   const auto r = run_cli("analyze --help");
   EXPECT_EQ(r.exit_code, 0);

@@ -66,7 +66,15 @@ TEST(Config, MissingFileIsNamed) {
     load_config("/nonexistent/vehicle.toml");
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/vehicle.toml: cannot open the file");
+    EXPECT_STREQ(e.what(), "/nonexistent/vehicle.toml: cannot open for reading");
+  }
+  // A directory opens for reading: it must not be taken as an empty file (the built-in vehicle).
+  const std::string dir = ::testing::TempDir();
+  try {
+    load_config(dir);
+    FAIL() << "a directory was read as a vehicle";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), dir + ": is a directory, not a file");
   }
 }
 
