@@ -70,14 +70,19 @@ int TurbiditySensor::sample(double true_ntu, double dt_s) {
   const double target = p_.offset_v + true_ntu / p_.ntu_per_volt;
   // Exact discretisation of the first-order lag for a target held over dt.
   const double a = p_.time_constant_s > 0.0 ? std::exp(-dt_s / p_.time_constant_s) : 0.0;
-  lagged_v_ = a * lagged_v_ + (1.0 - a) * target;
-  out_v_ = std::clamp(lagged_v_ + p_.noise_v * noise_(rng_), p_.rail_low_v, p_.rail_high_v);
+  // Water of no finite turbidity (a position that diverged) leaves the lag where it was and the
+  // output at the low rail, a dead sensor's reading that the firmware flags.
+  if (std::isfinite(target)) lagged_v_ = a * lagged_v_ + (1.0 - a) * target;
+  const double v = lagged_v_ + p_.noise_v * noise_(rng_);
+  out_v_ = std::isfinite(target) && !std::isnan(v) ? std::clamp(v, p_.rail_low_v, p_.rail_high_v) : p_.rail_low_v;
   return counts_of(out_v_);
 }
 
 int TurbiditySensor::counts_of(double volts) const {
+  // Range-checked as a double: NaN and values beyond an int's range have no int.
   const double counts = std::round(volts / p_.adc_reference_v * 1023.0);
-  return static_cast<int>(std::clamp(counts, 0.0, 1023.0));
+  if (!(counts > 0.0)) return 0;
+  return counts < 1023.0 ? static_cast<int>(counts) : 1023;
 }
 
 double TurbiditySensor::ntu_of(int counts) const {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace microrov::vehicle {
 namespace {
@@ -96,6 +97,20 @@ TEST(TurbiditySensor, SettledItReadsTheWaterAtOnce) {
   s.settle(20.0);
   EXPECT_NEAR(s.volts(), p.offset_v + 20.0 / p.ntu_per_volt, 1e-12);
   EXPECT_NEAR(s.ntu_of(s.sample(20.0, 0.02)), 20.0, 0.5 * 5.0 / 1023.0 * p.ntu_per_volt + 1e-9);
+}
+
+TEST(TurbiditySensor, ValuesWithoutAnIntAreRailsNotUndefinedCounts) {
+  TurbiditySensorParams p;
+  p.noise_v = 0.0;
+  TurbiditySensor s(p, 1, 10.0);
+  EXPECT_EQ(s.counts_of(1e308), 1023);
+  EXPECT_EQ(s.counts_of(-1e308), 0);
+  EXPECT_EQ(s.counts_of(std::numeric_limits<double>::quiet_NaN()), 0);
+  EXPECT_EQ(s.counts_of(std::numeric_limits<double>::infinity()), 1023);
+  // Water of no finite turbidity reads as the low rail, and the lag is kept for when it returns.
+  EXPECT_EQ(s.sample(std::numeric_limits<double>::quiet_NaN(), 0.02), 0);
+  EXPECT_EQ(s.volts(), p.rail_low_v);
+  EXPECT_EQ(s.sample(10.0, 0.02), s.counts_of(p.offset_v + 10.0 / p.ntu_per_volt));
 }
 
 TEST(TurbiditySensor, NoiseHasItsRmsAndTheOutputClipsAtTheRails) {
