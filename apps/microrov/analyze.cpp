@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
+#include "microrov/io/json_text.hpp"
 #include "microrov/lti/lti.hpp"
 #include "model_option.hpp"
 
@@ -115,7 +116,7 @@ void run(const AnalyzeArgs& a) {
                              {"itae", number(itae)},
                              {"itae_horizon", a.horizon},
                              {"settling_threshold", a.settling}});
-    std::cout << j.dump(2) << "\n";
+    std::cout << io::json_text(j) << "\n";
     return;
   }
   fmt::print("model        {}  G(s) = {}\n", label, plant.to_string());

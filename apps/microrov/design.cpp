@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
+#include "microrov/io/json_text.hpp"
 #include "microrov/lti/loop_analysis.hpp"
 #include "microrov/lti/pid.hpp"
 #include "microrov/tune/mprl.hpp"
@@ -82,7 +83,7 @@ void run(DesignArgs a) {
                      {"grid_columns", {"kp", "ki", "stable", "peak_time", "settling_time", "overshoot_pct", "phase_margin_deg"}},
                      {"grid", grid},
                      {"contours", contours}};
-    std::cout << j.dump() << "\n";
+    std::cout << io::json_text(j, -1) << "\n";
     return;
   }
   auto yes = [](bool b) { return b ? "met" : "MISSED"; };

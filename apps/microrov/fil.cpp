@@ -8,6 +8,7 @@
 
 #include "cli_support.hpp"
 #include "microrov/fil/emulator.hpp"
+#include "microrov/io/json_text.hpp"
 #include "microrov/station/fil_scenario.hpp"
 #include "microrov/vehicle/config.hpp"
 
@@ -49,17 +50,16 @@ void run(const FilArgs& a) {
   r.record.metadata()["resets"] = r.resets;
   r.record.write(a.out);
   if (a.json) {
-    std::cout << nlohmann::json{{"out", a.out},
-                                {"rows", r.record.rows()},
-                                {"columns", r.record.columns()},
-                                {"firmware", o.elf},
-                                {"emulated_s", r.emulated_s},
-                                {"wall_s", r.wall_s},
-                                {"emulated_s_per_wall_s", speed},
-                                {"control_step_cycles", {{"steps", r.cycles.steps}, {"max", r.cycles.max}, {"mean", r.cycles.mean}}},
-                                {"resets", r.resets},
-                                {"metadata", r.record.metadata()}}
-                     .dump(2)
+    std::cout << io::json_text(nlohmann::json{{"out", a.out},
+                                              {"rows", r.record.rows()},
+                                              {"columns", r.record.columns()},
+                                              {"firmware", o.elf},
+                                              {"emulated_s", r.emulated_s},
+                                              {"wall_s", r.wall_s},
+                                              {"emulated_s_per_wall_s", speed},
+                                              {"control_step_cycles", {{"steps", r.cycles.steps}, {"max", r.cycles.max}, {"mean", r.cycles.mean}}},
+                                              {"resets", r.resets},
+                                              {"metadata", r.record.metadata()}})
               << "\n";
   } else {
     fmt::print("wrote {} ({} rows, {:.1f} s) and {}.json\n", a.out, r.record.rows(), r.record.column("t").back(), a.out);

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
+#include "microrov/io/json_text.hpp"
 #include "microrov/lti/lti.hpp"
 #include "microrov/sysid/sysid.hpp"
 
@@ -448,7 +449,7 @@ void run(const IdentifyArgs& a) {
       }
       j["order_search"] = {{"criterion", sysid::to_string(criterion)}, {"candidates", cands}};
     }
-    std::cout << j.dump(2) << "\n";
+    std::cout << io::json_text(j) << "\n";
     return;
   }
 

@@ -9,6 +9,7 @@
 
 #include "cli_support.hpp"
 #include "microrov/io/atomic_file.hpp"
+#include "microrov/io/json_text.hpp"
 #include "microrov/vehicle/record.hpp"
 #include "reproduce_pipeline.hpp"
 
@@ -54,13 +55,13 @@ void run(ReproduceArgs a) {
   for (const ScenarioRun& run : r.scenarios) run.record.write((fs::path(s.out) / scenario_file(run)).string());
   nlohmann::json j = results_json(r);
   for (const auto& [key, m] : j["identification"].items())
-    io::write_file_atomically((fs::path(s.out) / "models" / (key + ".json")).string(), m.dump(2) + "\n");
+    io::write_file_atomically((fs::path(s.out) / "models" / (key + ".json")).string(), io::json_text(m) + "\n");
   progress(s.figures ? "report: figures (gnuplot), report.md, report.html" : "report: report.md, report.html", 0.92);
   write_report(r, j);
   r.timings_s["report"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count();
   r.timings_s["total"] = elapsed();
   j["timings_s"] = r.timings_s;
-  io::write_file_atomically((fs::path(s.out) / "results.json").string(), j.dump(2) + "\n");
+  io::write_file_atomically((fs::path(s.out) / "results.json").string(), io::json_text(j) + "\n");
   progress(fmt::format("done: {}", (fs::path(s.out) / "report.html").string()), 1.0);
 
   if (a.json) {
@@ -78,7 +79,7 @@ void run(ReproduceArgs a) {
       ids[key] = {{"structure", m["structure"]}, {"fit_pct", m["fit_pct"]}, {"validation_fit_pct", m["validation"]["fit_pct"]},
                   {"acf_pass", m["resid"]["acf_pass"]}, {"ccf_pass", m["resid"]["ccf_pass"]}};
     summary["identification"] = ids;
-    fmt::print("{}\n", summary.dump(2));
+    fmt::print("{}\n", io::json_text(summary));
   } else if (a.quiet) {
     // nothing
   } else {

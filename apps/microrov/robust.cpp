@@ -17,6 +17,7 @@
 
 #include "cli_support.hpp"
 #include "lti_json.hpp"
+#include "microrov/io/json_text.hpp"
 #include "microrov/lti/robustness.hpp"
 #include "microrov/vehicle/coupled_loop.hpp"
 #include "reproduce_pipeline.hpp"
@@ -298,7 +299,7 @@ void run(const RobustArgs& a) {
     j["peaks"] = {{"sensitivity", peak_json(r.sensitivity_peak)},
                   {"complementary", peak_json(r.complementary_peak)},
                   {"control", peak_json(r.control_peak)}};
-    std::cout << j.dump(2) << "\n";
+    std::cout << io::json_text(j) << "\n";
     return;
   }
   print_text(l, r, skew);

@@ -12,6 +12,7 @@
 #include "ensemble_json.hpp"
 #include "microrov/ensemble/ensemble.hpp"
 #include "microrov/io/atomic_file.hpp"
+#include "microrov/io/json_text.hpp"
 #include "microrov/scaleout/cluster.hpp"
 #include "microrov/scaleout/slice.hpp"
 #include "microrov/vehicle/config.hpp"
@@ -171,7 +172,7 @@ void run_ensemble(const EnsembleArgs& a, const ensemble::Gains& g, const json& g
                  {"csv", a.csv.empty() ? json(nullptr) : json(a.csv)},
                  {"timing", {{"seconds", seconds}, {"vehicles_per_second", static_cast<double>(a.size + 1) / seconds},
                              {"processes", cluster.size()}, {"threads", threads}}}};
-    std::cout << j.dump(2) << "\n";
+    std::cout << io::json_text(j) << "\n";
     return;
   }
   fmt::print("ensemble    {} vehicles of {} ({}, seed {}), {} uncertain parameters from {}\n", a.size, s.vehicle_source,

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "cli_support.hpp"
+#include "microrov/io/json_text.hpp"
 #include "microrov/station/dashboard.hpp"
 #include "microrov/station/fil_transport.hpp"
 #include "microrov/station/gains_file.hpp"
@@ -255,7 +256,7 @@ void run(const StationArgs& a) {
                                              sr.readings, sr.rail, sr.below_zero, sr.missing, sr.profile.size(), sr.track_length_m, a.survey));
   }
   if (a.json) {
-    std::cout << written.dump(2) << "\n";
+    std::cout << io::json_text(written) << "\n";
   } else if (!a.quiet) {
     fmt::print("link: {} frames received, {} lost, {} CRC errors, {} bytes dropped, {} sent; latency {:.1f} ms mean, {:.1f} ms max ({} replies); {} link losses\n",
                lr.frames, lr.lost, lr.crc_errors, lr.bytes_dropped, lr.sent, lr.latency_mean_ms, lr.latency_max_ms,

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
+#include "microrov/io/json_text.hpp"
 #include "microrov/tune/campaign.hpp"
 #include "microrov/tune/evaluator.hpp"
 #include "microrov/tune/cluster_bfe.hpp"
@@ -292,11 +293,10 @@ void run(TuneArgs a) {
                  vehicle::to_string(robust->ensemble.uncertainty.sampling), robust->ensemble.design.seed,
                  robust->ensemble.uncertainty.source, tune::to_string(robust->how));
     if (a.json)
-      std::cout << nlohmann::json{{"settings", {{"axis", a.axis}, {"model", model}, {"agents", a.agents},
-                                                {"iterations", a.iterations}, {"runs", a.runs}, {"bounds", {s.lo, s.hi}},
-                                                {"cost", a.cost}, {"seed", a.seed}, {"budget_per_run", 2ull * a.agents * a.iterations}}},
-                                  {"algorithms", rows}}
-                       .dump(2)
+      std::cout << io::json_text(nlohmann::json{{"settings", {{"axis", a.axis}, {"model", model}, {"agents", a.agents},
+                                                              {"iterations", a.iterations}, {"runs", a.runs}, {"bounds", {s.lo, s.hi}},
+                                                              {"cost", a.cost}, {"seed", a.seed}, {"budget_per_run", 2ull * a.agents * a.iterations}}},
+                                                {"algorithms", rows}})
                 << "\n";
     return;
   }
@@ -315,7 +315,7 @@ void run(TuneArgs a) {
     if (robust) j["robust"] = robust_json(*robust, r.best);
     if (terms) j["engineered"] = engineered_json(e, terms(r.best.kp, r.best.ki));
     j["elapsed_s"] = seconds;
-    std::cout << j.dump(2) << "\n";
+    std::cout << io::json_text(j) << "\n";
     return;
   }
   fmt::print("{} on the {} loop ({}), {} runs x {} agents x {} iterations, bounds [{:g}, {:g}], {} over {:g} s\n", a.algorithm,

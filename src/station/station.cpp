@@ -1,3 +1,4 @@
+#include "microrov/io/json_text.hpp"
 #include "microrov/station/station.hpp"
 
 #include <chrono>
@@ -309,7 +310,7 @@ std::optional<std::size_t> Station::save_params(const std::string& path) {
   if (!read_all_params()) return std::nullopt;
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [id, v] : v_.params) j[id] = v;
-  io::write_file_atomically(path, j.dump(2) + "\n");
+  io::write_file_atomically(path, io::json_text(j) + "\n");
   return j.size();
 }
 
