@@ -269,6 +269,16 @@ TEST(IdentifyCli, SeveralDataFilesTakeTheNewestWithAWarning) {
   EXPECT_NE(missing.err.find(tmp("gone.csv") + ": cannot open for reading"), std::string::npos) << missing.err;
 }
 
+TEST(IdentifyCli, AFileNameThatIsNotUtf8NeverFailsTheJson) {
+  // An old file system's Latin-1 name: the JSON holds it with U+FFFD, not an internal error.
+  const std::string latin1 = tmp("pool-\xE9.csv");
+  const auto sim = run_cli("simulate --scenario open-loop --duration 20 --out '" + latin1 + "'");
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  const auto r = run_cli("identify --data '" + latin1 + "' --input u_heave --output depth_m --model arx --orders 2,1,1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out)["data"]["file"], tmp("pool-\xEF\xBF\xBD.csv"));
+}
+
 TEST(IdentifyCli, BadInputExitsTwoNamingTheCulprit) {
   auto expect_error = [](const std::string& args, const std::string& needle) {
     const auto r = run_cli(args);
