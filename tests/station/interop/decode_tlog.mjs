@@ -8,7 +8,7 @@
 // comes from its header) and hand each frame, alone, to node-mavlink's splitter, which checks the
 // CRC with the CRC_EXTRA of mavlink-mappings, and to its parser; the payload is then deserialized
 // into the dialect's message class. Prints a JSON summary; exits 1 on any CRC error, any frame
-// node-mavlink does not parse, or a malformed file.
+// node-mavlink does not parse, or a malformed file (a torn last record is skipped, and said).
 import { readFileSync } from 'node:fs'
 import { Readable } from 'node:stream'
 import {
@@ -29,13 +29,14 @@ function fail(message) {
   process.exit(1)
 }
 
-// Splits the file into frames, checking the record structure; throws naming the byte offset.
+// Splits the file into frames, checking the record structure; throws naming the byte offset. A
+// last record cut short (a writer killed mid-record) is skipped and its bytes counted.
 function records(data) {
   const frames = []
   let offset = 0
   while (offset < data.length) {
     const start = offset + TIMESTAMP_LENGTH
-    if (start + 3 > data.length) throw new Error(`truncated record at byte offset ${offset}`)
+    if (start + 3 > data.length) return { frames, torn: data.length - offset }
     const stx = data[start]
     let length
     if (stx === MavLinkProtocolV2.START_BYTE) {
@@ -46,14 +47,11 @@ function records(data) {
     } else {
       throw new Error(`bad STX 0x${stx.toString(16).padStart(2, '0')} at byte offset ${start}`)
     }
-    if (start + length > data.length) {
-      throw new Error(`truncated frame at byte offset ${start} (record at ${offset}): ` +
-                      `needs ${length} bytes, ${data.length - start} left`)
-    }
+    if (start + length > data.length) return { frames, torn: data.length - offset }
     frames.push({ offset: start, frame: data.subarray(start, start + length) })
     offset = start + length
   }
-  return frames
+  return { frames, torn: 0 }
 }
 
 // One frame through a fresh splitter and parser, so a bad frame cannot desynchronise the next.
@@ -83,14 +81,15 @@ async function main() {
   } catch (e) {
     fail(`cannot read ${file}: ${e.message}`)
   }
-  let frames
+  let frames, torn
   try {
-    frames = records(data)
+    ({ frames, torn } = records(data))
   } catch (e) {
     fail(`${file}: ${e.message}`)
   }
+  if (torn > 0) console.error(`${file}: the last record is torn (${torn} bytes at byte offset ${data.length - torn}): skipped`)
 
-  const summary = { records: frames.length, frames: 0, crc_errors: 0, unparsed: 0, by_name: {}, by_system: {}, samples: {} }
+  const summary = { records: frames.length, torn_tail_bytes: torn, frames: 0, crc_errors: 0, unparsed: 0, by_name: {}, by_system: {}, samples: {} }
   const sampled = new Set(['PARAM_VALUE', 'COMMAND_ACK', 'SERVO_OUTPUT_RAW'])
   for (const { offset, frame } of frames) {
     const { packets, crcError } = await parse(frame)

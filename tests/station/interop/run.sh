@@ -86,6 +86,7 @@ const required = ["HEARTBEAT", "ATTITUDE", "LOCAL_POSITION_NED", "SERVO_OUTPUT_R
   "SET_POSITION_TARGET_LOCAL_NED"]
 const problems = []
 if (s.crc_errors !== 0) problems.push(`${s.crc_errors} CRC errors`)
+if (s.torn_tail_bytes !== 0) problems.push(`a torn last record of ${s.torn_tail_bytes} bytes (each record is written whole)`)
 if (s.unparsed !== 0) problems.push(`${s.unparsed} frames node-mavlink did not parse`)
 if (!(s.frames >= 500)) problems.push(`only ${s.frames} frames (expected >= 500)`)
 const missing = required.filter(n => !(s.by_name[n] > 0))
@@ -101,3 +102,14 @@ console.log(`mavlink interop: ${s.frames} frames accepted by node-mavlink (vehic
   ` station 255: ${station}), 0 CRC errors, 0 unparsed`)
 ' "$summary" "$tlog"
 [[ $decode_rc -eq 0 ]] || fail "decode_tlog.mjs exited $decode_rc for $tlog"
+
+# A tlog whose last record a kill cut short (another writer's): the reader skips it and says so.
+size=$(stat -c %s "$tlog")
+head -c $((size - 5)) "$tlog" >"$work/torn.tlog"
+node "$work/decode_tlog.mjs" "$work/torn.tlog" >"$work/torn_summary.json" 2>"$work/torn.err" ||
+  fail "decode_tlog.mjs refused a tlog with a torn last record: $(cat "$work/torn.err")"
+grep -q "the last record is torn" "$work/torn.err" || fail "decode_tlog.mjs did not say that the last record is torn"
+node -e '
+const s = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8"))
+if (!(s.torn_tail_bytes > 5)) { console.error(`run.sh: FAIL: torn tail of ${s.torn_tail_bytes} bytes`); process.exit(1) }
+' "$work/torn_summary.json" || fail "the torn tail was not counted"
