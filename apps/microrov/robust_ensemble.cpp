@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -71,6 +72,10 @@ std::string replay_command(const ensemble::SampleOutcome& o, const ensemble::Gai
                      file, o.sensor_seed, g.heave.kp, g.heave.ki, g.yaw.kp, g.yaw.ki, g.heave_to_yaw_ff);
 }
 
+// A CSV field: empty for NaN or Inf (a failed run, a step that never settles), the one "missing"
+// of the project's CSVs.
+std::string field(double v, int digits) { return std::isfinite(v) ? fmt::format("{:.{}g}", v, digits) : std::string(); }
+
 std::string csv_text(const std::vector<ensemble::SampleOutcome>& outcomes, const vehicle::Uncertainty& u,
                      const std::vector<std::vector<double>>& values) {
   std::ostringstream os;
@@ -82,11 +87,11 @@ std::string csv_text(const std::vector<ensemble::SampleOutcome>& outcomes, const
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
     const ensemble::SampleOutcome& o = outcomes[i];
     os << o.index << "," << o.sensor_seed;
-    for (double v : values[i]) os << "," << fmt::format("{:.17g}", v);
+    for (double v : values[i]) os << "," << field(v, 17);
     os << "," << (o.completed() ? "" : ensemble::to_string(o.failure));
-    for (std::size_t m = 0; m < ensemble::metric_names().size(); ++m) os << "," << fmt::format("{:.10g}", ensemble::metric(o, m));
+    for (std::size_t m = 0; m < ensemble::metric_names().size(); ++m) os << "," << field(ensemble::metric(o, m), 10);
     os << "," << (o.completed() && o.heave_pass.all()) << "," << (o.completed() && o.yaw_pass.all()) << "," << o.all() << ","
-       << fmt::format("{:.10g}", o.score) << "\n";
+       << field(o.score, 10) << "\n";
   }
   return os.str();
 }
