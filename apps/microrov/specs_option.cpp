@@ -6,6 +6,7 @@
 #include <toml++/toml.h>
 
 #include "cli_support.hpp"
+#include "microrov/io/read_file.hpp"
 
 namespace microrov::cli {
 
@@ -61,13 +62,17 @@ ResolvedSpecs resolve_specs(const SpecsChoice& c, const std::string& axis) {
   std::string source[std::size(fields)];
   for (auto& s : source) s = defaults;
   if (!c.file.empty()) {
+    std::string text;
+    try {
+      text = io::read_file(c.file);  // a directory is named, not parsed as an empty table
+    } catch (const std::runtime_error& e) {
+      throw InputError(e.what());
+    }
     toml::table t;
     try {
-      t = toml::parse_file(c.file);
+      t = toml::parse(text, c.file);
     } catch (const toml::parse_error& e) {
-      const auto line = e.source().begin.line;
-      if (line == 0) throw InputError(c.file + ": cannot open for reading");
-      throw InputError(fmt::format("{}:{}: {}", c.file, line, e.description()));
+      throw InputError(fmt::format("{}:{}: {}", c.file, e.source().begin.line, e.description()));
     }
     const toml::table* specs = t.get_as<toml::table>("specs");
     const toml::table& table = specs ? *specs : t;

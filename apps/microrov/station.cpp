@@ -90,7 +90,11 @@ void run(const StationArgs& a) {
     station::SimTransportOptions o;
     o.params = params;
     o.start = start;
-    t = std::make_unique<station::SimTransport>(o);
+    try {
+      t = std::make_unique<station::SimTransport>(o);
+    } catch (const std::invalid_argument& e) {  // a vehicle that cannot trim at --depth
+      throw InputError((a.config.empty() ? std::string("<built-in microrov.toml>") : a.config) + ": " + e.what());
+    }
   } else if (a.fil) {
     station::FilTransportOptions o;
     o.elf = a.elf;
@@ -100,6 +104,8 @@ void run(const StationArgs& a) {
       t = std::make_unique<station::FilTransport>(o);
     } catch (const std::runtime_error& e) {
       throw InputError(std::string("--fil: ") + e.what());
+    } catch (const std::invalid_argument& e) {
+      throw InputError((a.config.empty() ? std::string("<built-in microrov.toml>") : a.config) + ": " + e.what());
     }
   } else {
     try {

@@ -262,6 +262,7 @@ TEST(StationCli, BadInputExitsTwoNamingTheCulprit) {
   };
   std::ofstream(dir + "/bad.toml") << "[[step]]\naction = \"fly\"\n";
   std::ofstream(dir + "/gains.json") << "{\"best\": {\"kp\": 1}}";
+  std::ofstream(dir + "/buoyant.toml") << "[heave]\nnet_buoyancy_n = 100\n";
   const Case cases[] = {
       {"station --log " + dir, "choose one of --port DEVICE, --sim or --fil"},
       {"station --sim --fil --log " + dir, "choose one of --port DEVICE, --sim or --fil"},
@@ -270,6 +271,8 @@ TEST(StationCli, BadInputExitsTwoNamingTheCulprit) {
       {"station --sim --gains " + dir + "/gains.json --log " + dir, "gains.json: keys 'settings.axis', 'best.ki' not found"},
       {"station --fil --elf " + dir + "/none.elf --log " + dir, "none.elf: no such file"},
       {"station --sim --duration -1 --log " + dir, "--duration"},
+      // A vehicle that cannot trim: named with its file.
+      {"station --sim --config " + dir + "/buoyant.toml --log " + dir, dir + "/buoyant.toml: trim: the vertical thruster cannot hold"},
   };
   for (const Case& c : cases) microrov::testing::expect_bad_input(c.args, c.message);
 }

@@ -161,6 +161,10 @@ TEST(DesignCli, SpecsFromOptionsAndFilesDecideTheGains) {
   const auto rm = run_cli("design --axis heave --specs " + dir + "/none.toml");
   EXPECT_EQ(rm.exit_code, 2);
   EXPECT_NE(rm.err.find("none.toml: cannot open for reading"), std::string::npos) << rm.err;
+  // A directory is named, not read as a file without specs (the paper's defaults).
+  const auto rd = run_cli("design --axis heave --specs " + dir);
+  EXPECT_EQ(rd.exit_code, 2);
+  EXPECT_EQ(rd.err, "microrov: " + dir + ": is a directory, not a file\n");
 }
 
 }  // namespace
