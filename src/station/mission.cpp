@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <toml++/toml.h>
 
+#include "microrov/io/read_file.hpp"
 #include "microrov/station/gains_file.hpp"
 #include "microrov/station/station.hpp"
 
@@ -232,10 +233,10 @@ MissionStep parse_step(const toml::table& t, const Where& w, const std::string& 
 }  // namespace
 
 Mission load_mission(const std::string& path) {
-  if (!std::ifstream(path)) throw std::runtime_error(path + ": cannot open for reading");
+  const std::string text = io::read_file(path);  // a directory is named, not read as no steps
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     const auto line = e.source().begin.line;  // 0 when the error has no place in the file
     throw std::runtime_error(line > 0 ? fmt::format("{}:{}: {}", path, line, e.description()) : fmt::format("{}: {}", path, e.description()));

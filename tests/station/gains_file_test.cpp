@@ -77,6 +77,12 @@ TEST(GainsFile, ErrorsNameTheFileTheKeyAndTheKeysExpected) {
   } catch (const std::runtime_error& e) {
     EXPECT_STREQ(e.what(), (dir + "/none.json: cannot open for reading").c_str());
   }
+  try {
+    load_gains_file(dir);
+    ADD_FAILURE() << "a directory was read as gains";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), dir + ": is a directory, not a file");
+  }
 }
 
 TEST(GainsFile, AMissionTakesEitherFormAndChecksTheAxis) {

@@ -339,6 +339,12 @@ TEST(Mission, BadFilesAreRefusedWithTheirLine) {
   } catch (const std::runtime_error& e) {
     EXPECT_STREQ(e.what(), (dir + "/none.toml: cannot open for reading").c_str());
   }
+  try {
+    load_mission(dir);
+    ADD_FAILURE() << "a directory was read as a mission";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), dir + ": is a directory, not a file");
+  }
 }
 
 // Spans of time in seconds end in _s (wait's duration_s, the timeouts' timeout_s and
