@@ -115,6 +115,9 @@ std::vector<double> interpolate(const std::vector<double>& t, const std::vector<
   return out;
 }
 
+// The most samples a resampled record may have (80 MB a signal).
+constexpr double max_resampled_samples = 1e7;
+
 // "1 %", "0.5 %": a fraction for messages.
 std::string pct(double fraction) { return fmt_g(100.0 * fraction) + " %"; }
 
@@ -201,7 +204,13 @@ IdData read_csv(const std::string& path, const std::vector<std::string>& inputs,
                           "; --resample puts the record on a uniform grid at the median interval (linear interpolation)");
         if (first_bad != 0) {
           const double h = opt.ts > 0.0 ? opt.ts : med;
-          const auto steps_on_grid = static_cast<std::size_t>(std::floor((t.back() - t.front()) / h * (1.0 + 1e-12)));
+          const double grid_steps = std::floor((t.back() - t.front()) / h * (1.0 + 1e-12));
+          // Checked as a double before it becomes a count: a sample time far below the record's
+          // would otherwise ask for more samples than memory (or a size_t) holds.
+          if (!(grid_steps < max_resampled_samples))
+            throw DataError(path + ": " + col + ": resampling " + fmt_g(t.back() - t.front()) + " s at " + fmt_g(h) +
+                            " s gives more than " + fmt_g(max_resampled_samples) + " samples (--ts)");
+          const auto steps_on_grid = static_cast<std::size_t>(grid_steps);
           std::vector<double> grid(steps_on_grid + 1);
           for (std::size_t k = 0; k < grid.size(); ++k) grid[k] = t.front() + static_cast<double>(k) * h;
           for (auto& u : d.u) u = interpolate(t, u, grid);

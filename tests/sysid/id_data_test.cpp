@@ -207,6 +207,10 @@ TEST(ReadCsv, JitterBeyondTheToleranceIsRefusedOrResampledByLinearInterpolation)
   // The inputs are interpolated the same way (-1 at 0.04 s, +1 at 0.066 s).
   EXPECT_NEAR(d.u[0][3], -1.0 + (0.02 / 0.026) * 2.0, 1e-12);
   EXPECT_EQ(d.u[0][4], -1.0);
+  // A sample time no memory holds the grid of is refused before it becomes a count.
+  o.ts = 1e-300;
+  EXPECT_EQ(error_of([&] { read_csv(p, {"u"}, "y", o); }),
+            p + ": column 't': resampling 0.18 s at 1e-300 s gives more than 10000000 samples (--ts)");
 }
 
 TEST(ReadCsv, MillisecondsAreCaughtByAWarningAndReadWithTheirUnit) {

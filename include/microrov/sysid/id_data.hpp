@@ -61,7 +61,8 @@ struct CsvOptions {
   // record is then taken as uniform at the mean interval.
   double jitter_tolerance = 0.01;
   // Beyond the tolerance: put the record on a uniform grid at the median interval (or ts) by
-  // linear interpolation of every selected column, instead of refusing it.
+  // linear interpolation of every selected column, instead of refusing it (at most 10 million
+  // samples).
   bool resample = false;
 };
 
