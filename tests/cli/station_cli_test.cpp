@@ -127,6 +127,19 @@ TEST(StationCli, LogsAreNeverOverwritten) {
   EXPECT_EQ(files_with(dir, ".tlog").size(), 3u);
 }
 
+// The records of a tlog (each the 8-byte time, then a v2 frame: 12 bytes and the payload), which
+// must be whole up to the file's last byte.
+std::size_t whole_tlog_records(const std::string& path) {
+  const std::string bytes = slurp(path);
+  std::size_t at = 0, records = 0;
+  while (at + 10 <= bytes.size() && static_cast<unsigned char>(bytes[at + 8]) == 0xFD) {
+    at += 8 + 12 + static_cast<unsigned char>(bytes[at + 9]);
+    ++records;
+  }
+  EXPECT_EQ(at, bytes.size()) << path << ": " << records << " whole records, then a torn one";
+  return records;
+}
+
 // Killed mid-run (SIGKILL: no clean-up at all), the CSV parses to the last whole row and misses
 // at most the last 100 ms of the vehicle's telemetry.
 TEST(StationCli, AKilledStationLosesAtMostTheLast100ms) {
@@ -178,6 +191,36 @@ TEST(StationCli, AKilledStationLosesAtMostTheLast100ms) {
   std::printf("killed at %.2f s of vehicle time (expected about %.2f); %zu rows\n", t_end, t0 + elapsed, rows);
   EXPECT_GE(t_end, t0 + elapsed - 0.35);
   EXPECT_LE(t_end, t0 + elapsed + 0.15);
+  const auto tlog = files_with(dir, ".tlog");
+  ASSERT_EQ(tlog.size(), 1u);
+  EXPECT_GT(whole_tlog_records(tlog[0]), 20u);
+}
+
+// At full simulation speed too: each tlog record reaches the file in one write, so a kill at any
+// instant leaves none torn (a buffered stream cut one at its 4 kB boundaries).
+TEST(StationCli, AKilledStationAtFullSpeedLeavesOnlyWholeTlogRecords) {
+  const std::string dir = temp_dir("kill-fast");
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::execl(MICROROV_BIN, MICROROV_BIN, "station", "--sim", "--speed", "0", "--duration", "30000", "--log", dir.c_str(),
+            "--quiet", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  std::uintmax_t size = 0;
+  for (int i = 0; i < 500 && size < 200'000; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    const auto tlog = files_with(dir, ".tlog");
+    std::error_code ec;
+    size = tlog.empty() ? 0 : fs::file_size(tlog[0], ec);
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before the kill";
+  const auto tlog = files_with(dir, ".tlog");
+  ASSERT_EQ(tlog.size(), 1u);
+  EXPECT_GT(whole_tlog_records(tlog[0]), 1000u);
 }
 
 // --gains takes what `microrov tune --json` and `microrov design --json` print, and the vehicle
