@@ -128,9 +128,9 @@ void TelemetryLog::sample(const VehicleState& v, const std::optional<vehicle::Tr
   if (t == last_t_) return;
   last_t_ = t;
   std::string row = fmt::format("{:.3f}", t);
-  for (const double x : {double(v.position->z), double(v.attitude->yaw), double(v.named.at("depth_sp")), double(v.named.at("yaw_sp")),
-                         double(v.named.at("u_heave")), double(v.named.at("u_yaw")), double(v.attitude->yawspeed)})
-    row += field(x);
+  for (const float x : {v.position->z, v.attitude->yaw, v.named.at("depth_sp"), v.named.at("yaw_sp"), v.named.at("u_heave"),
+                        v.named.at("u_yaw"), v.attitude->yawspeed})
+    row += field(static_cast<double>(x));
   row += field(v.servo ? std::optional<double>((v.servo->servo_raw[1] + v.servo->servo_raw[2]) / 2.0 - 1500.0) : std::nullopt);
   row += field(v.track ? std::optional<double>(v.track->north_m) : std::nullopt);
   row += field(v.track ? std::optional<double>(v.track->east_m) : std::nullopt);
@@ -153,10 +153,10 @@ void TelemetryLog::sample(const VehicleState& v, const std::optional<vehicle::Tr
 
 void TelemetryLog::raw(const std::uint8_t* frame, std::size_t n) {
   if (tlog_ < 0) return;
+  if (n > tlog_max_frame) throw std::invalid_argument(tlog_path_ + ": a frame of " + std::to_string(n) + " bytes is not MAVLink");
   // The time and the frame in one buffer and one write(): a station killed at any instant leaves
   // whole records (a buffered stream would hand the file a record in two pieces).
   std::uint8_t record[8 + tlog_max_frame];
-  if (n > tlog_max_frame) throw std::invalid_argument(tlog_path_ + ": a frame of " + std::to_string(n) + " bytes is not MAVLink");
   const auto us = static_cast<std::uint64_t>(std::llround(wall_s() * 1e6));
   for (int i = 0; i < 8; ++i) record[i] = static_cast<std::uint8_t>(us >> (56 - 8 * i));
   std::memcpy(record + 8, frame, n);
