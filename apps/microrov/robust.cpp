@@ -282,7 +282,7 @@ void run(const RobustArgs& a) {
   lti::LoopRobustness r;
   try {
     r = lti::robustness(l.plant, l.controller, skew);
-  } catch (const std::domain_error& e) {  // I + D_P D_K singular: the loop is not well posed
+  } catch (const std::logic_error& e) {  // I + D_P D_K singular (not well posed), or numbers that overflow
     throw InputError((a.plant.empty() ? std::string("the loop") : a.plant + ", " + a.controller) + ": " + e.what());
   }
   if (a.json) {

@@ -284,6 +284,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadRobust{"unreadable", nullptr, k2, "", "missing.json: cannot read the file"},
         BadRobust{"invalid_json", "{\"A\": [[0, 1],\n  [1, 0]\n", k2, "", "P.json: invalid JSON: parse error at line 3"},
         BadRobust{"number_overflow", R"({"A": [], "B": [], "C": [], "D": [[1e999, 0], [0, 1]]})", k2, "", "P.json: invalid JSON: number overflow"},
+        // Finite numbers whose loop overflows: named with the files, not a bare matrix.
+        BadRobust{"loop_overflow", R"({"A": [[-1, 0], [0, -1]], "B": [[1e308, 0], [0, 1]], "C": [[1e308, 0], [0, 1]], "D": [[0, 0], [0, 0]]})",
+                  k2, "", "P.json, "},
         BadRobust{"not_an_object", "[1, 2]", k2, "", "P.json: expected a JSON object"},
         BadRobust{"no_form", R"({"ts": 0})", k2, "", "P.json: expected a state space"},
         BadRobust{"missing_field", R"({"A": [[0]], "B": [[1]], "C": [[1]]})", k2, "", "P.json: missing field D"},
