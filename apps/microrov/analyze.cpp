@@ -81,11 +81,19 @@ void run(const AnalyzeArgs& a) {
   }
   lti::StepInfoOptions sopt;
   sopt.settling_threshold = a.settling;
-  const lti::LoopAnalysis r = lti::analyze_loop(plant, controller, sopt);
-  const lti::DiskMargin disk = lti::diskmargin(r.open_loop, skew);
+  // Numbers the analysis cannot carry (an overflow) are named with where they came from.
+  const auto analysed = [&](auto step) {
+    try {
+      return step();
+    } catch (const std::logic_error& e) {
+      throw InputError((a.model.model.empty() ? std::string("--num/--den") : a.model.model) + ": the loop cannot be analysed: " + e.what());
+    }
+  };
+  const lti::LoopAnalysis r = analysed([&] { return lti::analyze_loop(plant, controller, sopt); });
+  const lti::DiskMargin disk = analysed([&] { return lti::diskmargin(r.open_loop, skew); });
   const double dt = plant.is_discrete() ? plant.ts() : 1e-3;
   const std::optional<double> itae =
-      r.closed_loop_stable ? std::optional<double>(lti::step_itae(r.closed_loop, a.horizon, dt)) : std::nullopt;
+      r.closed_loop_stable ? analysed([&] { return std::optional<double>(lti::step_itae(r.closed_loop, a.horizon, dt)); }) : std::nullopt;
 
   if (a.json) {
     nlohmann::json j;

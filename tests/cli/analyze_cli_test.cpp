@@ -88,6 +88,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"non_numeric", "analyze --num 'x 1' --den '1 2'", "--num: 'x' is not a number"},
                       BadInput{"improper", "analyze --num '1 2 3' --den '1 2'", "improper"},
                       BadInput{"nan", "analyze --num 1 --den '1 nan'", "is not a finite number"},
+                      BadInput{"overflow", "analyze --num 1e308 --den '1 1'", "--num/--den: the loop cannot be analysed: roots:"},
                       BadInput{"unknown_model", "analyze --model paper:nothing", "unknown model 'paper:nothing'"},
                       BadInput{"one_gain", "analyze --model paper:heave --pi 400", "--pi: expected two numbers"},
                       BadInput{"model_and_num", "analyze --model paper:heave --num 1 --den 1,2", "not both"},
@@ -106,6 +107,8 @@ TEST(AnalyzeCli, AModelFileThatCannotBeAnalysedIsNamed) {
   testing::expect_bad_input("analyze --model " + m, m + ": model.continuous.num[0] = 1e+308 is beyond 1e+100 times the leading");
   m = model("[1, 2]", "[1e-300, 1e300, 1]");
   testing::expect_bad_input("analyze --model " + m, m + ": model.continuous.num[0] = 1 is beyond 1e+100 times the leading");
+  m = model("[1e90]", "[1, 1]");
+  testing::expect_bad_input("analyze --model " + m + " --pi 400,104", m + ": the loop cannot be analysed: ");
   m = model("[1]", "[1, 1e999]");
   testing::expect_bad_input("analyze --model " + m, m + ": not JSON (");
   const std::string sub = dir + "sub.json";
