@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
+#include "microrov/io/json_text.hpp"
 #include "microrov/lti/lti.hpp"
 #include "model_option.hpp"
 
@@ -81,11 +82,19 @@ void run(const AnalyzeArgs& a) {
   }
   lti::StepInfoOptions sopt;
   sopt.settling_threshold = a.settling;
-  const lti::LoopAnalysis r = lti::analyze_loop(plant, controller, sopt);
-  const lti::DiskMargin disk = lti::diskmargin(r.open_loop, skew);
+  // Numbers the analysis cannot carry (an overflow) are named with where they came from.
+  const auto analysed = [&](auto step) {
+    try {
+      return step();
+    } catch (const std::logic_error& e) {
+      throw InputError((a.model.model.empty() ? std::string("--num/--den") : a.model.model) + ": the loop cannot be analysed: " + e.what());
+    }
+  };
+  const lti::LoopAnalysis r = analysed([&] { return lti::analyze_loop(plant, controller, sopt); });
+  const lti::DiskMargin disk = analysed([&] { return lti::diskmargin(r.open_loop, skew); });
   const double dt = plant.is_discrete() ? plant.ts() : 1e-3;
   const std::optional<double> itae =
-      r.closed_loop_stable ? std::optional<double>(lti::step_itae(r.closed_loop, a.horizon, dt)) : std::nullopt;
+      r.closed_loop_stable ? analysed([&] { return std::optional<double>(lti::step_itae(r.closed_loop, a.horizon, dt)); }) : std::nullopt;
 
   if (a.json) {
     nlohmann::json j;
@@ -116,7 +125,7 @@ void run(const AnalyzeArgs& a) {
                              {"itae", number(itae)},
                              {"itae_horizon", a.horizon},
                              {"settling_threshold", a.settling}});
-    std::cout << j.dump(2) << "\n";
+    std::cout << io::json_text(j) << "\n";
     return;
   }
   fmt::print("model        {}  G(s) = {}\n", label, plant.to_string());

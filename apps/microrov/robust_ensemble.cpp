@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "ensemble_json.hpp"
 #include "microrov/ensemble/ensemble.hpp"
 #include "microrov/io/atomic_file.hpp"
+#include "microrov/io/json_text.hpp"
 #include "microrov/scaleout/cluster.hpp"
 #include "microrov/scaleout/slice.hpp"
 #include "microrov/vehicle/config.hpp"
@@ -71,6 +73,10 @@ std::string replay_command(const ensemble::SampleOutcome& o, const ensemble::Gai
                      file, o.sensor_seed, g.heave.kp, g.heave.ki, g.yaw.kp, g.yaw.ki, g.heave_to_yaw_ff);
 }
 
+// A CSV field: empty for NaN or Inf (a failed run, a step that never settles), the one "missing"
+// of the project's CSVs.
+std::string field(double v, int digits) { return std::isfinite(v) ? fmt::format("{:.{}g}", v, digits) : std::string(); }
+
 std::string csv_text(const std::vector<ensemble::SampleOutcome>& outcomes, const vehicle::Uncertainty& u,
                      const std::vector<std::vector<double>>& values) {
   std::ostringstream os;
@@ -82,11 +88,11 @@ std::string csv_text(const std::vector<ensemble::SampleOutcome>& outcomes, const
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
     const ensemble::SampleOutcome& o = outcomes[i];
     os << o.index << "," << o.sensor_seed;
-    for (double v : values[i]) os << "," << fmt::format("{:.17g}", v);
+    for (double v : values[i]) os << "," << field(v, 17);
     os << "," << (o.completed() ? "" : ensemble::to_string(o.failure));
-    for (std::size_t m = 0; m < ensemble::metric_names().size(); ++m) os << "," << fmt::format("{:.10g}", ensemble::metric(o, m));
+    for (std::size_t m = 0; m < ensemble::metric_names().size(); ++m) os << "," << field(ensemble::metric(o, m), 10);
     os << "," << (o.completed() && o.heave_pass.all()) << "," << (o.completed() && o.yaw_pass.all()) << "," << o.all() << ","
-       << fmt::format("{:.10g}", o.score) << "\n";
+       << field(o.score, 10) << "\n";
   }
   return os.str();
 }
@@ -172,7 +178,7 @@ void run_ensemble(const EnsembleArgs& a, const ensemble::Gains& g, const json& g
                  {"csv", a.csv.empty() ? json(nullptr) : json(a.csv)},
                  {"timing", {{"seconds", seconds}, {"vehicles_per_second", static_cast<double>(a.size + 1) / seconds},
                              {"processes", cluster.size()}, {"threads", threads}}}};
-    std::cout << j.dump(2) << "\n";
+    std::cout << io::json_text(j) << "\n";
     return;
   }
   fmt::print("ensemble    {} vehicles of {} ({}, seed {}), {} uncertain parameters from {}\n", a.size, s.vehicle_source,

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "cli_support.hpp"
+#include "microrov/io/json_text.hpp"
 #include "microrov/station/command_limits.hpp"
 #include "microrov/station/dashboard.hpp"
 #include "microrov/station/fil_transport.hpp"
@@ -107,7 +108,11 @@ void run(const StationArgs& a) {
     station::SimTransportOptions o;
     o.params = params;
     o.start = start;
-    t = std::make_unique<station::SimTransport>(o);
+    try {
+      t = std::make_unique<station::SimTransport>(o);
+    } catch (const std::invalid_argument& e) {  // a vehicle that cannot trim at --depth
+      throw InputError((a.config.empty() ? std::string("<built-in microrov.toml>") : a.config) + ": " + e.what());
+    }
   } else if (a.fil) {
     station::FilTransportOptions o;
     o.elf = a.elf;
@@ -117,6 +122,8 @@ void run(const StationArgs& a) {
       t = std::make_unique<station::FilTransport>(o);
     } catch (const std::runtime_error& e) {
       throw InputError(std::string("--fil: ") + e.what());
+    } catch (const std::invalid_argument& e) {
+      throw InputError((a.config.empty() ? std::string("<built-in microrov.toml>") : a.config) + ": " + e.what());
     }
   } else {
     try {
@@ -285,7 +292,7 @@ void run(const StationArgs& a) {
                                              sr.readings, sr.rail, sr.below_zero, sr.missing, sr.profile.size(), sr.track_length_m, a.survey));
   }
   if (a.json) {
-    std::cout << written.dump(2) << "\n";
+    std::cout << io::json_text(written) << "\n";
   } else if (!a.quiet) {
     fmt::print("link: {} frames received, {} lost, {} CRC errors, {} bytes dropped, {} sent; latency {:.1f} ms mean, {:.1f} ms max ({} replies); {} link losses\n",
                lr.frames, lr.lost, lr.crc_errors, lr.bytes_dropped, lr.sent, lr.latency_mean_ms, lr.latency_max_ms,

@@ -3,13 +3,13 @@
 #include <fmt/core.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <utility>
 
 #include "microrov/station/command_limits.hpp"
+
+#include "microrov/io/read_file.hpp"
 
 namespace microrov::station {
 
@@ -93,14 +93,11 @@ class Reader {
 }  // namespace
 
 GainsFile load_gains_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open for reading");
-  // A device or a pipe (/dev/zero, /dev/stdin) would be read for ever.
-  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": not a regular file");
+  const std::string text = io::read_file(path);
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path + ": not JSON: " + e.what());
   }
   const Reader r(path, j);

@@ -13,6 +13,7 @@
 #include <toml++/toml.h>
 
 #include "microrov/station/command_limits.hpp"
+#include "microrov/io/read_file.hpp"
 #include "microrov/station/gains_file.hpp"
 
 namespace microrov::station {
@@ -273,13 +274,7 @@ MissionStep parse_step(const toml::table& t, const Where& w, const std::string& 
 }  // namespace
 
 Mission load_mission(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open for reading");
-  // A device or a pipe (/dev/zero, /dev/stdin) would be read for ever; a directory not at all.
-  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": not a regular file");
-  std::ostringstream text;
-  text << in.rdbuf();  // an empty file leaves text empty (and failbit set): a mission without steps
-  return parse_mission(text.str(), path);
+  return parse_mission(io::read_file(path), path);
 }
 
 Mission parse_mission(const std::string& text, const std::string& path) {

@@ -88,6 +88,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"non_numeric", "analyze --num 'x 1' --den '1 2'", "--num: 'x' is not a number"},
                       BadInput{"improper", "analyze --num '1 2 3' --den '1 2'", "improper"},
                       BadInput{"nan", "analyze --num 1 --den '1 nan'", "is not a finite number"},
+                      BadInput{"overflow", "analyze --num 1e308 --den '1 1'", "--num/--den: the loop cannot be analysed: roots:"},
                       BadInput{"unknown_model", "analyze --model paper:nothing", "unknown model 'paper:nothing'"},
                       BadInput{"one_gain", "analyze --model paper:heave --pi 400", "--pi: expected two numbers"},
                       BadInput{"model_and_num", "analyze --model paper:heave --num 1 --den 1,2", "not both"},
@@ -95,6 +96,25 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"negative_horizon", "analyze --model paper:heave --horizon -1", "--horizon"},
                       BadInput{"unknown_subcommand", "frobnicate", "unknown subcommand 'frobnicate'"}),
     [](const ::testing::TestParamInfo<BadInput>& c) { return std::string(c.param.name); });
+
+TEST(AnalyzeCli, AModelFileThatCannotBeAnalysedIsNamed) {
+  const std::string dir = testing::scratch_dir("analyze_cli_model_");
+  const auto model = [&](const std::string& num, const std::string& den) {
+    return testing::write_text(dir, "m.json", R"({"model": {"continuous": {"num": )" + num + R"(, "den": )" + den + "}}}");
+  };
+  // Numbers whose analysis overflows, a number beyond a double, a directory: each names the file.
+  std::string m = model("[1e308]", "[1, 1]");
+  testing::expect_bad_input("analyze --model " + m, m + ": model.continuous.num[0] = 1e+308 is beyond 1e+100 times the leading");
+  m = model("[1, 2]", "[1e-300, 1e300, 1]");
+  testing::expect_bad_input("analyze --model " + m, m + ": model.continuous.num[0] = 1 is beyond 1e+100 times the leading");
+  m = model("[1e90]", "[1, 1]");
+  testing::expect_bad_input("analyze --model " + m + " --pi 400,104", m + ": the loop cannot be analysed: ");
+  m = model("[1]", "[1, 1e999]");
+  testing::expect_bad_input("analyze --model " + m, m + ": not JSON (");
+  const std::string sub = dir + "sub.json";
+  std::filesystem::create_directories(sub);
+  testing::expect_bad_input("analyze --model " + sub, "--model: " + sub + ": is a directory, not a file");
+}
 
 TEST(AnalyzeCli, HelpExitsZero) {
   const auto r = run_cli("analyze --help");

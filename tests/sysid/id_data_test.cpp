@@ -78,7 +78,7 @@ TEST(ReadCsv, BadDataNamesFileLineAndColumn) {
   EXPECT_EQ(error_of([&] { read_csv(p, {"u"}, "y"); }), p + ":4: column 'u' (field 2): 'abc' is not a number");
 
   p = write("empty.csv", hdr + "0,1,2\n0.1,1,\n");
-  EXPECT_EQ(error_of([&] { read_csv(p, {"u"}, "y"); }), p + ":3: column 'y' (field 3) is empty");
+  EXPECT_EQ(error_of([&] { read_csv(p, {"u"}, "y"); }), p + ":3: column 'y' (field 3) is empty (a missing value)");
 
   p = write("nan.csv", hdr + "0,1,2\n0.1,nan,2\n");
   EXPECT_EQ(error_of([&] { read_csv(p, {"u"}, "y"); }), p + ":3: column 'u' (field 2): 'nan' is not a finite number");
@@ -207,6 +207,10 @@ TEST(ReadCsv, JitterBeyondTheToleranceIsRefusedOrResampledByLinearInterpolation)
   // The inputs are interpolated the same way (-1 at 0.04 s, +1 at 0.066 s).
   EXPECT_NEAR(d.u[0][3], -1.0 + (0.02 / 0.026) * 2.0, 1e-12);
   EXPECT_EQ(d.u[0][4], -1.0);
+  // A sample time no memory holds the grid of is refused before it becomes a count.
+  o.ts = 1e-300;
+  EXPECT_EQ(error_of([&] { read_csv(p, {"u"}, "y", o); }),
+            p + ": column 't': resampling 0.18 s at 1e-300 s gives more than 10000000 samples (--ts)");
 }
 
 TEST(ReadCsv, MillisecondsAreCaughtByAWarningAndReadWithTheirUnit) {
