@@ -62,7 +62,8 @@ endif()
 # ordinary target; otherwise clang++, when it can link a fuzzer, compiles the parser's sources on
 # the side against the same toml++ and fmt libraries the station uses.
 set(mission_fuzz_sources ${CMAKE_CURRENT_SOURCE_DIR}/mission_fuzz.cpp ${PROJECT_SOURCE_DIR}/src/station/mission.cpp
-                         ${PROJECT_SOURCE_DIR}/src/station/gains_file.cpp ${PROJECT_SOURCE_DIR}/src/station/command_limits.cpp)
+                         ${PROJECT_SOURCE_DIR}/src/station/gains_file.cpp ${PROJECT_SOURCE_DIR}/src/station/command_limits.cpp
+                         ${PROJECT_SOURCE_DIR}/src/io/read_file.cpp)
 set(mission_fuzz_exe "")
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   add_executable(station_mission_fuzz mission_fuzz.cpp)
