@@ -42,13 +42,18 @@ struct StationArgs {
   bool json = false, quiet = false;
 };
 
-nlohmann::json link_json(const station::LinkReport& l, const station::UdpRelay* relay) {
+nlohmann::json link_json(const station::LinkReport& l, const station::UdpRelay* relay, const link::DecoderStats& relay_in) {
   nlohmann::json j = {{"frames", l.frames},           {"lost", l.lost},
                       {"crc_errors", l.crc_errors},   {"bytes_dropped", l.bytes_dropped},
                       {"sent", l.sent},               {"bytes_unsent", l.bytes_unsent},
                       {"latency_ms", {{"mean", l.latency_mean_ms}, {"max", l.latency_max_ms}, {"samples", l.latency_samples}}},
                       {"link_losses", l.link_losses}, {"connected", l.connected}};
-  if (relay) j["udp"] = {{"peer", relay->peer()}, {"sent", relay->sent()}, {"refused", relay->refused()}};
+  if (relay)
+    j["udp"] = {{"peer", relay->peer()},
+                {"sent", relay->sent()},
+                {"refused", relay->refused()},
+                {"frames_in", relay_in.frames_ok},
+                {"bytes_dropped", relay_in.bytes_dropped}};
   return j;
 }
 
@@ -191,7 +196,7 @@ void run(const StationArgs& a) {
   st.set_on_step([&] {
     if (relay) {
       const std::vector<std::uint8_t> in = relay->receive();
-      if (!in.empty()) st.send_raw(in.data(), in.size());
+      if (!in.empty()) st.relay_to_vehicle(in.data(), in.size());
     }
     const std::vector<std::string> events = st.take_events();
     for (const std::string& e : events) say(e);  // the station logs them itself
@@ -274,7 +279,7 @@ void run(const StationArgs& a) {
                          {"mission", a.mission},
                          {"completed", completed && failure.empty()},
                          {"failure", failure},
-                         {"link", link_json(lr, relay.get())},
+                         {"link", link_json(lr, relay.get(), st.relay_stats())},
                          {"dropped", drops_json(st.drops())},
                          {"duration_s", st.now()}};
   if (auto* fil = dynamic_cast<station::FilTransport*>(t.get())) {
@@ -298,7 +303,9 @@ void run(const StationArgs& a) {
                lr.frames, lr.lost, lr.crc_errors, lr.bytes_dropped, lr.sent, lr.latency_mean_ms, lr.latency_max_ms,
                lr.latency_samples, lr.link_losses);
     if (lr.bytes_unsent > 0) fmt::print("link: {} bytes not sent: the vehicle's end was not reading\n", lr.bytes_unsent);
-    if (relay) fmt::print("udp: {} frames relayed to {}, {} datagrams refused from other senders\n", relay->sent(), relay->peer(), relay->refused());
+    if (relay)
+      fmt::print("udp: {} frames relayed to {}, {} frames from it to the vehicle ({} bytes in no frame dropped), {} datagrams refused from other senders\n",
+                 relay->sent(), relay->peer(), st.relay_stats().frames_ok, st.relay_stats().bytes_dropped, relay->refused());
     if (st.drops().total() > 0) {
       const station::StationDrops& d = st.drops();
       fmt::print("bounds: {} event texts cut, {} events not in the sidecar, {} STATUSTEXTs and {} NAMED_VALUE_FLOAT names and {} parameters "

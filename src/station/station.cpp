@@ -70,7 +70,18 @@ void Station::send(const Msg& m) {
 void Station::send_raw(const std::uint8_t* data, std::size_t n) {
   if (now() < silent_until_) return;
   t_.send(data, n);
-  if (log_) log_->raw(data, n);
+  // A tlog holds MAVLink records, never a datagram's or a test's noise.
+  raw_frames_.push(data, n, [&](const link::Frame& f) {
+    if (log_) log_->raw(f.data, f.size);
+  });
+}
+
+void Station::relay_to_vehicle(const std::uint8_t* data, std::size_t n) {
+  if (now() < silent_until_) return;
+  relay_frames_.push(data, n, [&](const link::Frame& f) {
+    t_.send(f.data, f.size);
+    if (log_) log_->raw(f.data, f.size);
+  });
 }
 
 void Station::heartbeat() {

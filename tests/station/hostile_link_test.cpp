@@ -227,7 +227,7 @@ TEST(StationUdpHostile, OnlyThePeerCommandsTheVehicle) {
   st.set_forward([&](const std::uint8_t* f, std::size_t n) { relay.send(f, n); });
   st.set_on_step([&] {
     const std::vector<std::uint8_t> in = relay.receive();
-    if (!in.empty()) st.send_raw(in.data(), in.size());
+    if (!in.empty()) st.relay_to_vehicle(in.data(), in.size());
   });
   ASSERT_TRUE(st.run_until([&] { return st.link().connected; }, 5.0));
   // Another process on this computer sends ARM to the relay's port: refused, counted.
@@ -247,6 +247,34 @@ TEST(StationUdpHostile, OnlyThePeerCommandsTheVehicle) {
   ::close(tool);
   ::close(foreign);
   EXPECT_THROW(UdpRelay("0.0.0.0:14550"), std::invalid_argument);
+}
+
+// A tool's datagram is bytes: only the whole frames in it reach the vehicle and the tlog (a
+// datagram of noise, or a frame beside it, was once logged as one record no reader could take).
+TEST(StationUdpHostile, OnlyWholeFramesOfAToolsBytesReachTheVehicleAndTheLog) {
+  const std::string dir = temp_dir("relay-frames");
+  SimTransport t({});
+  Station st(t);
+  TelemetryLog log(dir + "/log", true);
+  st.set_log(&log);
+  ASSERT_TRUE(st.run_until([&] { return st.link().connected; }, 5.0));
+  std::vector<std::uint8_t> datagram(2300, 0x55);
+  for (std::size_t i = 0; i < datagram.size(); i += 97) datagram[i] = link::stx;  // false starts
+  const std::vector<std::uint8_t> arm = arm_frame(250);
+  datagram.insert(datagram.begin() + 1000, arm.begin(), arm.end());
+  st.relay_to_vehicle(datagram.data(), datagram.size());
+  EXPECT_TRUE(st.run_until([&] { return st.vehicle().armed(); }, 2.5));
+  EXPECT_EQ(st.relay_stats().frames_ok, 1u);
+  EXPECT_EQ(st.relay_stats().bytes_dropped, 2300u);
+  log.close({{"test", true}});
+  const Tlog tlog = read_tlog(log.tlog_path());
+  std::size_t arms = 0;
+  for (const TlogRecord& rec : tlog.records) {
+    ASSERT_EQ(rec.frame[0], link::stx);
+    ASSERT_EQ(rec.frame.size(), link::header_len + rec.frame[1] + link::checksum_len);
+    arms += rec.frame == arm;
+  }
+  EXPECT_EQ(arms, 1u);
 }
 
 TEST(StationUdpHostile, AcceptFirstLocksOnTheFirstSenderAndTalksToItAlone) {

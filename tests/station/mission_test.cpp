@@ -144,12 +144,12 @@ timeout_s = 2
 // refused by name, as a mission and as a gains file it names.
 TEST(MissionLimits, OnlyRegularFilesAreRead) {
   const std::string dir = temp_dir("mission-files");
-  for (const std::string& p : {std::string("/dev/zero"), dir}) {
+  for (const auto& [p, why] : {std::pair<std::string, std::string>{"/dev/zero", "not a regular file"}, {dir, "is a directory, not a file"}}) {
     try {
       load_mission(p);
       ADD_FAILURE() << "read " << p;
     } catch (const std::runtime_error& e) {
-      EXPECT_EQ(std::string(e.what()), p + ": not a regular file");
+      EXPECT_EQ(std::string(e.what()), p + ": " + why);
     }
   }
   expect_refused(dir, {"[[step]]\naction = \"gains\"\nyaw = \"/dev/zero\"\n", "mission.toml:3: 'yaw': /dev/zero: not a regular file"});

@@ -454,7 +454,7 @@ TEST(StationUdp, RelayShowsTheVehicleToAnotherToolAndCarriesItsCommands) {
   st.set_forward([&](const std::uint8_t* f, std::size_t n) { relay.send(f, n); });
   st.set_on_step([&] {
     const std::vector<std::uint8_t> in = relay.receive();
-    if (!in.empty()) st.send_raw(in.data(), in.size());
+    if (!in.empty()) st.relay_to_vehicle(in.data(), in.size());
   });
   link::Decoder d;
   std::map<std::uint32_t, int> seen;

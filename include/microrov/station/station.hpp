@@ -165,10 +165,14 @@ class Station {
   std::vector<std::string> take_events();
   // Extra sink for every frame the vehicle sends, e.g. the UDP relay.
   void set_forward(std::function<void(const std::uint8_t*, std::size_t)> f) { forward_ = std::move(f); }
-  // Bytes to send from another MAVLink tool (the UDP relay's return path).
+  // Bytes to the vehicle as they are (a test's noise); the log keeps the whole frames among them.
   void send_raw(const std::uint8_t* data, std::size_t n);
+  // Bytes from another MAVLink tool (the UDP relay's return path): only the whole frames in them
+  // go on, to the vehicle and the log, as they came; the rest is dropped and counted here.
+  void relay_to_vehicle(const std::uint8_t* data, std::size_t n);
+  const link::DecoderStats& relay_stats() const { return relay_frames_.stats(); }
   // Called at the end of every step (the relay's return path, the dashboard's queue). It may
-  // send (command, setpoint, param_set, send_raw) but not wait: no run_*, no confirming helper.
+  // send (command, setpoint, param_set, relay_to_vehicle) but not wait: no run_*, no confirming helper.
   void set_on_step(std::function<void()> f) { on_step_ = std::move(f); }
 
  private:
@@ -186,6 +190,7 @@ class Station {
   StationOptions opt_;
   link::Sender sender_;
   link::Decoder decoder_;
+  link::Decoder raw_frames_, relay_frames_;  // the frames among send_raw's and the relay's bytes
   link::LinkStats<4> stats_;
   VehicleState v_;
   TelemetryLog* log_ = nullptr;
