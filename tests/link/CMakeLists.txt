@@ -37,39 +37,11 @@ else()
   message(WARNING "avr-g++ not found: the firmware-side compile of link is not tested (install gcc-avr avr-libc)")
 endif()
 
-# libFuzzer target for the decoder. Only clang ships -fsanitize=fuzzer: with a clang build it is an
-# ordinary target; otherwise clang++, when it can link a fuzzer, compiles it on the side (the link
-# library is header-only), as the firmware is built with avr-g++.
-set(fuzz_flags -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-               -I${PROJECT_SOURCE_DIR}/include)
-set(fuzz_exe "")
-if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-  add_executable(link_decoder_fuzz decoder_fuzz.cpp)
-  target_link_libraries(link_decoder_fuzz PRIVATE microrov::link)
-  target_compile_options(link_decoder_fuzz PRIVATE -fsanitize=fuzzer)
-  target_link_options(link_decoder_fuzz PRIVATE -fsanitize=fuzzer)
-  microrov_warnings(link_decoder_fuzz)
-  set(fuzz_exe $<TARGET_FILE:link_decoder_fuzz>)
-else()
-  find_program(MICROROV_CLANGXX NAMES clang++ clang++-14)
-  if(MICROROV_CLANGXX)
-    set(probe ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe.cpp)
-    file(WRITE ${probe} "#include <cstddef>\n#include <cstdint>\nextern \"C\" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }\n")
-    execute_process(COMMAND ${MICROROV_CLANGXX} -fsanitize=fuzzer ${probe} -o ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe
-                    RESULT_VARIABLE probe_rc OUTPUT_QUIET ERROR_QUIET)
-  endif()
-  if(MICROROV_CLANGXX AND probe_rc EQUAL 0)
-    set(fuzz_exe ${CMAKE_CURRENT_BINARY_DIR}/link_decoder_fuzz)
-    file(GLOB link_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/microrov/link/*.hpp)
-    add_custom_command(OUTPUT ${fuzz_exe}
-                       COMMAND ${MICROROV_CLANGXX} ${fuzz_flags} ${CMAKE_CURRENT_SOURCE_DIR}/decoder_fuzz.cpp -o ${fuzz_exe}
-                       DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/decoder_fuzz.cpp ${link_headers}
-                       COMMENT "clang++ link_decoder_fuzz (libFuzzer)" VERBATIM)
-    add_custom_target(link_decoder_fuzzer ALL DEPENDS ${fuzz_exe})
-  else()
-    message(WARNING "clang++ with libFuzzer not found: the decoder's fuzz test is skipped (install clang libclang-rt-14-dev)")
-  endif()
-endif()
+# The decoder's libFuzzer program (the link library is header-only).
+file(GLOB link_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/microrov/link/*.hpp)
+microrov_fuzzer(NAME link_decoder_fuzz SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/decoder_fuzz.cpp LINK microrov::link
+                FLAGS -std=c++17 DEPENDS ${link_headers})
+set(fuzz_exe ${link_decoder_fuzz_exe})
 if(fuzz_exe)
   # A bounded campaign from a fixed seed; longer ones: link_decoder_fuzz -max_total_time=600 corpus/
   add_test(NAME link.DecoderFuzz COMMAND ${fuzz_exe} -seed=1 -max_total_time=20 -rss_limit_mb=1024 -print_final_stats=1)

@@ -58,42 +58,17 @@ else()
   message(WARNING "node/npm not found: the MAVLink interoperability tests are skipped (install nodejs npm)")
 endif()
 
-# libFuzzer target for the mission parser (as tests/link's for the decoder): with a clang build an
-# ordinary target; otherwise clang++, when it can link a fuzzer, compiles the parser's sources on
-# the side against the same toml++ and fmt libraries the station uses.
-set(mission_fuzz_sources ${CMAKE_CURRENT_SOURCE_DIR}/mission_fuzz.cpp ${PROJECT_SOURCE_DIR}/src/station/mission.cpp
-                         ${PROJECT_SOURCE_DIR}/src/station/gains_file.cpp ${PROJECT_SOURCE_DIR}/src/station/command_limits.cpp
-                         ${PROJECT_SOURCE_DIR}/src/io/read_file.cpp)
-set(mission_fuzz_exe "")
-if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-  add_executable(station_mission_fuzz mission_fuzz.cpp)
-  target_link_libraries(station_mission_fuzz PRIVATE microrov::station)
-  target_compile_options(station_mission_fuzz PRIVATE -fsanitize=fuzzer)
-  target_link_options(station_mission_fuzz PRIVATE -fsanitize=fuzzer)
-  microrov_warnings(station_mission_fuzz)
-  set(mission_fuzz_exe $<TARGET_FILE:station_mission_fuzz>)
-else()
-  find_program(MICROROV_CLANGXX NAMES clang++ clang++-14)
-  if(MICROROV_CLANGXX)
-    set(probe ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe.cpp)
-    file(WRITE ${probe} "#include <cstddef>\n#include <cstdint>\nextern \"C\" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }\n")
-    execute_process(COMMAND ${MICROROV_CLANGXX} -fsanitize=fuzzer ${probe} -o ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe
-                    RESULT_VARIABLE probe_rc OUTPUT_QUIET ERROR_QUIET)
-  endif()
-  if(MICROROV_CLANGXX AND probe_rc EQUAL 0)
-    set(mission_fuzz_exe ${CMAKE_CURRENT_BINARY_DIR}/station_mission_fuzz)
-    file(GLOB station_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/microrov/station/*.hpp)
-    add_custom_command(OUTPUT ${mission_fuzz_exe}
-                       COMMAND ${MICROROV_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-                               -I${PROJECT_SOURCE_DIR}/include -I${PROJECT_SOURCE_DIR}/firmware -DTOML_HEADER_ONLY=0 -DTOML_SHARED_LIB=1
-                               ${mission_fuzz_sources} $<TARGET_FILE:tomlplusplus::tomlplusplus> $<TARGET_FILE:fmt::fmt> -o ${mission_fuzz_exe}
-                       DEPENDS ${mission_fuzz_sources} ${CMAKE_CURRENT_SOURCE_DIR}/mission_invariants.hpp ${station_headers} ${PROJECT_SOURCE_DIR}/firmware/logic/params.hpp
-                       COMMENT "clang++ station_mission_fuzz (libFuzzer)" VERBATIM)
-    add_custom_target(station_mission_fuzzer ALL DEPENDS ${mission_fuzz_exe})
-  else()
-    message(WARNING "clang++ with libFuzzer not found: the mission parser's fuzz test is skipped (install clang libclang-rt-14-dev)")
-  endif()
-endif()
+# The mission parser's libFuzzer program: the parser's own sources against the toml++ and fmt
+# libraries the station uses.
+file(GLOB station_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/microrov/station/*.hpp)
+microrov_fuzzer(NAME station_mission_fuzz LINK microrov::station
+                SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/mission_fuzz.cpp
+                SIDE_SOURCES ${PROJECT_SOURCE_DIR}/src/station/mission.cpp ${PROJECT_SOURCE_DIR}/src/station/gains_file.cpp
+                             ${PROJECT_SOURCE_DIR}/src/station/command_limits.cpp ${PROJECT_SOURCE_DIR}/src/io/read_file.cpp
+                FLAGS -std=c++20 -I${PROJECT_SOURCE_DIR}/firmware -DTOML_HEADER_ONLY=0 -DTOML_SHARED_LIB=1
+                      $<TARGET_FILE:tomlplusplus::tomlplusplus> $<TARGET_FILE:fmt::fmt>
+                DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mission_invariants.hpp ${station_headers} ${PROJECT_SOURCE_DIR}/firmware/logic/params.hpp)
+set(mission_fuzz_exe ${station_mission_fuzz_exe})
 if(mission_fuzz_exe)
   # A bounded campaign from a fixed seed, from the shipped missions and the grammar's tokens; new
   # inputs go to a fresh directory in the build tree. Longer: station_mission_fuzz -max_total_time=600 -dict=... DIR

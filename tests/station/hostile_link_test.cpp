@@ -25,33 +25,12 @@
 #include "microrov/station/telemetry_log.hpp"
 #include "microrov/station/udp_relay.hpp"
 #include "microrov/station/vehicle_text.hpp"
+#include "scripted_vehicle.hpp"
+#include "udp_tool.hpp"
 #include "test_files.hpp"
 
 namespace microrov::station {
 namespace {
-
-// A vehicle that says what the test tells it to, on a link clock that moves by the station's step.
-struct ScriptedVehicle final : Transport {
-  link::Sender vehicle{1, 1};
-  std::vector<std::uint8_t> pending;
-  double t = 0.0;
-  template <typename Msg>
-  void say(const Msg& m) {
-    std::uint8_t buf[link::frame_capacity<Msg>()];
-    const std::uint16_t n = vehicle.encode(buf, m);
-    pending.insert(pending.end(), buf, buf + n);
-  }
-  void send(const std::uint8_t*, std::size_t) override {}
-  std::vector<std::uint8_t> advance(double dt) override {
-    t += dt;
-    std::vector<std::uint8_t> out;
-    out.swap(pending);
-    return out;
-  }
-  double now_s() const override { return t; }
-  bool real_time() const override { return false; }
-  std::string describe() const override { return "scripted"; }
-};
 
 link::Statustext statustext(const std::string& bytes) {
   link::Statustext s;
@@ -181,28 +160,6 @@ TEST(DeadReckoningHostile, GapsAndValuesOutsideTheModelHoldTheEstimate) {
 }
 
 // ---- the UDP relay: only its peer reaches the vehicle ----
-
-int udp_socket(sockaddr_in& bound) {
-  const int s = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK, 0);
-  bound = {};
-  bound.sin_family = AF_INET;
-  bound.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (::bind(s, reinterpret_cast<sockaddr*>(&bound), sizeof bound) != 0) return -1;
-  socklen_t len = sizeof bound;
-  ::getsockname(s, reinterpret_cast<sockaddr*>(&bound), &len);
-  return s;
-}
-
-std::vector<std::uint8_t> arm_frame(std::uint8_t sysid) {
-  link::Sender tool(sysid, 190);
-  link::CommandLong c;
-  c.command = link::mav_cmd_component_arm_disarm;
-  c.param[0] = 1.0f;
-  c.target_system = 1;
-  std::uint8_t buf[link::frame_capacity<link::CommandLong>()];
-  const std::uint16_t n = tool.encode(buf, c);
-  return {buf, buf + n};
-}
 
 sockaddr_in relay_address(const UdpRelay& relay) {
   sockaddr_in to{};

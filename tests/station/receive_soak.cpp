@@ -23,26 +23,14 @@
 #include "microrov/station/live_state.hpp"
 #include "microrov/station/station.hpp"
 #include "microrov/station/telemetry_log.hpp"
+#include "scripted_vehicle.hpp"
 
 namespace {
 
 namespace station = microrov::station;
 namespace link = microrov::link;
 
-struct ScriptedVehicle final : station::Transport {
-  std::vector<std::uint8_t> pending;
-  double t = 0.0;
-  void send(const std::uint8_t*, std::size_t) override {}
-  std::vector<std::uint8_t> advance(double dt) override {
-    t += dt;
-    std::vector<std::uint8_t> out;
-    out.swap(pending);
-    return out;
-  }
-  double now_s() const override { return t; }
-  bool real_time() const override { return false; }
-  std::string describe() const override { return "soak"; }
-};
+using station::ScriptedVehicle;
 
 class Soak {
  public:

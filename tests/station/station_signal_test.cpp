@@ -23,6 +23,7 @@
 
 #include "microrov/link/link.hpp"
 #include "test_files.hpp"
+#include "udp_tool.hpp"
 
 namespace microrov::station {
 namespace {
@@ -42,13 +43,9 @@ TEST(StationProcess, SigtermStopsAStationWhoseVehicleStoppedReading) {
   char name[128];
   ASSERT_EQ(::openpty(&master, &slave, name, nullptr, nullptr), 0);
   // The tool on the relay: a UDP socket on the loopback.
-  const int tool = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK, 0);
   sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ASSERT_EQ(::bind(tool, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
-  socklen_t len = sizeof a;
-  ::getsockname(tool, reinterpret_cast<sockaddr*>(&a), &len);
+  const int tool = udp_socket(a);
+  ASSERT_GE(tool, 0);
   const std::string udp = "127.0.0.1:" + std::to_string(ntohs(a.sin_port));
 
   std::atomic<bool> stop{false};

@@ -20,6 +20,7 @@
 #include "microrov/station/telemetry_log.hpp"
 #include "microrov/sysid/id_data.hpp"
 #include "test_files.hpp"
+#include "udp_tool.hpp"
 
 namespace microrov::station {
 namespace {
@@ -440,14 +441,9 @@ namespace {
 // A second MAVLink tool on UDP (as QGroundControl on 14550): it sees the vehicle's frames and
 // its own commands reach the vehicle through the relay.
 TEST(StationUdp, RelayShowsTheVehicleToAnotherToolAndCarriesItsCommands) {
-  const int tool = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK, 0);
-  ASSERT_GE(tool, 0);
   sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ASSERT_EQ(::bind(tool, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
-  socklen_t len = sizeof a;
-  ::getsockname(tool, reinterpret_cast<sockaddr*>(&a), &len);
+  const int tool = udp_socket(a);
+  ASSERT_GE(tool, 0);
   UdpRelay relay("127.0.0.1:" + std::to_string(ntohs(a.sin_port)));
   SimTransport t({});
   Station st(t);
@@ -477,14 +473,9 @@ TEST(StationUdp, RelayShowsTheVehicleToAnotherToolAndCarriesItsCommands) {
   EXPECT_GE(seen[link::Attitude::id], 15);
   EXPECT_EQ(seen.count(link::ParamSet::id), 0u);  // only the vehicle's frames go out
   // The tool arms the vehicle, as QGroundControl would, from its own system id.
-  link::Sender qgc(250, 190);
-  link::CommandLong c;
-  c.command = link::mav_cmd_component_arm_disarm;
-  c.param[0] = 1.0f;
-  c.target_system = 1;
-  std::uint8_t buf[link::frame_capacity<link::CommandLong>()];
-  const std::uint16_t n = qgc.encode(buf, c);
-  ASSERT_EQ(::sendto(tool, buf, n, 0, reinterpret_cast<sockaddr*>(&from), sizeof from), n);
+  const std::vector<std::uint8_t> arm = arm_frame(250);
+  ASSERT_EQ(::sendto(tool, arm.data(), arm.size(), 0, reinterpret_cast<sockaddr*>(&from), sizeof from),
+            static_cast<ssize_t>(arm.size()));
   st.run_for(1.5);
   drain();
   ASSERT_TRUE(ack.has_value());
