@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <string_view>
 
 #include "analyze.hpp"
 #include "cli_support.hpp"
@@ -17,28 +18,40 @@
 #include "survey.hpp"
 #include "tune.hpp"
 
+namespace {
+
+struct Subcommand {
+  std::string_view name;  // as its add_* registers it
+  void (*add)(CLI::App&);
+};
+
+constexpr Subcommand subcommands[] = {
+    {"analyze", microrov::cli::add_analyze},   {"simulate", microrov::cli::add_simulate}, {"identify", microrov::cli::add_identify},
+    {"tune", microrov::cli::add_tune},         {"design", microrov::cli::add_design},     {"reproduce", microrov::cli::add_reproduce},
+    {"fil", microrov::cli::add_fil},           {"station", microrov::cli::add_station},   {"survey", microrov::cli::add_survey},
+    {"robust", microrov::cli::add_robust},
+};
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"microrov: model, identify, tune, deploy and verify a compact underwater vehicle"};
   app.set_version_flag("--version", "microrov 0.1.0");
   app.require_subcommand(1);
-  microrov::cli::add_analyze(app);
-  microrov::cli::add_simulate(app);
-  microrov::cli::add_identify(app);
-  microrov::cli::add_tune(app);
-  microrov::cli::add_design(app);
-  microrov::cli::add_reproduce(app);
-  microrov::cli::add_fil(app);
-  microrov::cli::add_station(app);
-  microrov::cli::add_survey(app);
-  microrov::cli::add_robust(app);
-  if (argc > 1 && argv[1][0] != '-') {
-    bool known = false;
-    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
-      known = known || sub->get_name() == argv[1];
-    if (!known) {
-      fmt::print(stderr, "microrov: unknown subcommand '{}' (see microrov --help)\n", argv[1]);
-      return 2;
-    }
+  // CLI11 builds every option when a subcommand is registered, most of the start-up of a call:
+  // only the subcommand asked for is registered, none for --version, all for the list (--help,
+  // no subcommand). Scripts call microrov in loops.
+  const std::string_view first = argc > 1 ? argv[1] : "";
+  const Subcommand* chosen = nullptr;
+  for (const Subcommand& s : subcommands)
+    if (s.name == first) chosen = &s;
+  if (chosen) {
+    chosen->add(app);
+  } else if (!first.empty() && first[0] != '-') {
+    fmt::print(stderr, "microrov: unknown subcommand '{}' (see microrov --help)\n", first);
+    return 2;
+  } else if (!(argc == 2 && first == "--version")) {
+    for (const Subcommand& s : subcommands) s.add(app);
   }
   try {
     app.parse(argc, argv);

@@ -122,5 +122,26 @@ TEST(AnalyzeCli, HelpExitsZero) {
   EXPECT_NE(r.out.find("--pi"), std::string::npos);
 }
 
+// main registers only the subcommand asked for (start-up): each one named in the list is found
+// under its name with its options, and the list and --version need none of them.
+TEST(AnalyzeCli, EverySubcommandOfTheListAnswersItsHelp) {
+  const auto list = run_cli("--help");
+  ASSERT_EQ(list.exit_code, 0);
+  const std::pair<const char*, const char*> subcommands[] = {
+      {"analyze", "--pi"},     {"simulate", "--scenario"}, {"identify", "--data"}, {"tune", "--axis"},   {"design", "--method"},
+      {"reproduce", "--out"},  {"fil", "--scenario"},      {"station", "--sim"},   {"survey", "--bin"}, {"robust", "--plant"}};
+  for (const auto& [name, option] : subcommands) {
+    SCOPED_TRACE(name);
+    EXPECT_NE(list.out.find(std::string("\n  ") + name + " "), std::string::npos) << list.out;
+    const auto r = run_cli(std::string(name) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find(option), std::string::npos) << r.out;
+  }
+  const auto v = run_cli("--version");
+  EXPECT_EQ(v.exit_code, 0);
+  EXPECT_EQ(v.out, "microrov 0.1.0\n");
+  EXPECT_EQ(run_cli("").exit_code, 2);  // a subcommand is required
+}
+
 }  // namespace
 }  // namespace microrov
