@@ -64,7 +64,7 @@ void Station::send(const Msg& m) {
   const std::uint16_t n = sender_.encode(buf, m);
   t_.send(buf, n);
   ++sent_;
-  if (log_) log_->raw(buf, n);
+  if (log_) log_->raw(buf, n, now());
 }
 
 void Station::send_raw(const std::uint8_t* data, std::size_t n) {
@@ -72,7 +72,7 @@ void Station::send_raw(const std::uint8_t* data, std::size_t n) {
   t_.send(data, n);
   // A tlog holds MAVLink records, never a datagram's or a test's noise.
   raw_frames_.push(data, n, [&](const link::Frame& f) {
-    if (log_) log_->raw(f.data, f.size);
+    if (log_) log_->raw(f.data, f.size, now());
   });
 }
 
@@ -80,7 +80,7 @@ void Station::relay_to_vehicle(const std::uint8_t* data, std::size_t n) {
   if (now() < silent_until_) return;
   relay_frames_.push(data, n, [&](const link::Frame& f) {
     t_.send(f.data, f.size);
-    if (log_) log_->raw(f.data, f.size);
+    if (log_) log_->raw(f.data, f.size, now());
   });
 }
 
@@ -126,7 +126,7 @@ void Station::pace() {
 void Station::on_frame(const link::Frame& f) {
   if (f.sysid() == opt_.sysid) return;  // our own frames echoed
   stats_.record(f);
-  if (log_) log_->raw(f.data, f.size);
+  if (log_) log_->raw(f.data, f.size, now());
   if (forward_) forward_(f.data, f.size);
   if (f.sysid() != vehicle_sysid) return;
   link::Heartbeat hb;

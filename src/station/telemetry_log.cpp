@@ -151,13 +151,15 @@ void TelemetryLog::sample(const VehicleState& v, const std::optional<vehicle::Tr
   ++rows_;
 }
 
-void TelemetryLog::raw(const std::uint8_t* frame, std::size_t n) {
+void TelemetryLog::raw(const std::uint8_t* frame, std::size_t n, double link_s) {
   if (tlog_ < 0) return;
   if (n > tlog_max_frame) throw std::invalid_argument(tlog_path_ + ": a frame of " + std::to_string(n) + " bytes is not MAVLink");
   // The time and the frame in one buffer and one write(): a station killed at any instant leaves
   // whole records (a buffered stream would hand the file a record in two pieces).
   std::uint8_t record[8 + tlog_max_frame];
-  const auto us = static_cast<std::uint64_t>(std::llround(wall_s() * 1e6));
+  const std::int64_t link_us = std::llround(link_s * 1e6);
+  if (!epoch_us_) epoch_us_ = std::llround(wall_s() * 1e6) - link_us;
+  const auto us = static_cast<std::uint64_t>(*epoch_us_ + link_us);
   for (int i = 0; i < 8; ++i) record[i] = static_cast<std::uint8_t>(us >> (56 - 8 * i));
   std::memcpy(record + 8, frame, n);
   std::size_t done = 0;

@@ -91,6 +91,11 @@ TEST(StationSim, ScenarioOneMissionCompletesAndTheLogFeedsIdentification) {
     ASSERT_EQ(rec.frame.size(), link::header_len + rec.frame[1] + link::checksum_len);
   }
   EXPECT_GT(tlog.records.size(), l.frames);  // received and sent
+  // In the vehicle's time: the records span the run (the simulation ran it in a fraction of a
+  // second), in order.
+  for (std::size_t i = 1; i < tlog.records.size(); ++i) ASSERT_GE(tlog.records[i].time_us, tlog.records[i - 1].time_us);
+  const double span_s = 1e-6 * static_cast<double>(tlog.records.back().time_us - tlog.records.front().time_us);
+  EXPECT_NEAR(span_s, r.duration_s, 2.0);
   EXPECT_TRUE(fs::exists(dir + "/log/" + fs::path(log.csv_path()).stem().string() + ".json"));
 }
 

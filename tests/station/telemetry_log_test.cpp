@@ -43,7 +43,7 @@ TEST(TelemetryLog, EveryTlogRecordIsOnDiskWholeAsSoonAsItIsWritten) {
   std::size_t expected = 0;
   for (int i = 0; i < 400; ++i) {
     const std::vector<std::uint8_t> f = frame(static_cast<std::uint8_t>(i * 37 % 256), static_cast<std::uint8_t>(i));
-    log.raw(f.data(), f.size());
+    log.raw(f.data(), f.size(), 0.1 * i);
     expected += 8 + f.size();
     // What a SIGKILL now would leave: every record so far, none in pieces.
     ASSERT_EQ(fs::file_size(log.tlog_path()), expected) << "after record " << i;
@@ -53,6 +53,8 @@ TEST(TelemetryLog, EveryTlogRecordIsOnDiskWholeAsSoonAsItIsWritten) {
   EXPECT_EQ(t.torn_bytes, 0u);
   EXPECT_EQ(t.records[399].frame, frame(static_cast<std::uint8_t>(399 * 37 % 256), static_cast<std::uint8_t>(399)));
   EXPECT_GT(t.records[0].time_us, 1'600'000'000'000'000u);  // UNIX time in microseconds
+  // Stamped on the link's clock from the first record: 0.1 s apart however fast they were written.
+  for (int i = 1; i < 400; ++i) EXPECT_EQ(t.records[i].time_us - t.records[0].time_us, static_cast<std::uint64_t>(std::llround(1e5 * i))) << "record " << i;
 }
 
 TEST(TelemetryLog, ATornLastRecordIsSkippedAndCounted) {

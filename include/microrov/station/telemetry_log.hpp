@@ -59,7 +59,10 @@ class TelemetryLog {
               std::optional<double> true_turbidity_ntu = std::nullopt);
   // The CSV's columns, with or without the truth.
   static std::vector<std::string> columns(bool with_truth);
-  void raw(const std::uint8_t* frame, std::size_t n);  // one MAVLink frame, sent or received
+  // One MAVLink frame, sent or received, at link_s on the link's clock (the simulation's or the
+  // emulator's for --sim and --fil): stamped with the UNIX time of the first record plus the
+  // link time since, so that a replay of a simulated run sees the run's own time.
+  void raw(const std::uint8_t* frame, std::size_t n, double link_s);
   void event(double t, const std::string& what);
   // Writes STEM.json (atomically) with this metadata plus the files and events; closes; returns
   // what it wrote.
@@ -78,6 +81,7 @@ class TelemetryLog {
   bool with_truth_;
   std::FILE* csv_ = nullptr;
   int tlog_ = -1;  // a file descriptor: records are written unbuffered
+  std::optional<std::int64_t> epoch_us_;  // UNIX time (us) at link time 0, set by the first record
   std::size_t rows_ = 0;
   double last_t_ = -1.0;
   std::vector<std::string> files_;
