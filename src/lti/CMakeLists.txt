@@ -21,6 +21,6 @@ add_library(microrov_lti
   transfer_function.cpp
   transfer_matrix.cpp)
 add_library(microrov::lti ALIAS microrov_lti)
-target_include_directories(microrov_lti PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(microrov_lti PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(microrov_lti PUBLIC Eigen3::Eigen)
 microrov_warnings(microrov_lti)

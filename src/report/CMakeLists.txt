@@ -3,6 +3,6 @@ add_library(microrov_report
   figure.cpp
   table.cpp)
 add_library(microrov::report ALIAS microrov_report)
-target_include_directories(microrov_report PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(microrov_report PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(microrov_report PRIVATE microrov::io)
 microrov_warnings(microrov_report)

@@ -3,7 +3,7 @@
 # starts as fast as without it and runs where MPI is not installed.
 add_library(microrov_scaleout cluster.cpp launch.cpp single_process.cpp slice.cpp)
 add_library(microrov::scaleout ALIAS microrov_scaleout)
-target_include_directories(microrov_scaleout PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(microrov_scaleout PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(microrov_scaleout PRIVATE ${CMAKE_DL_LIBS})
 microrov_warnings(microrov_scaleout)
 

@@ -19,6 +19,6 @@ add_library(microrov_sysid
   resid.cpp
   tfest.cpp)
 add_library(microrov::sysid ALIAS microrov_sysid)
-target_include_directories(microrov_sysid PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(microrov_sysid PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(microrov_sysid PUBLIC microrov::lti Eigen3::Eigen PRIVATE microrov::io)
 microrov_warnings(microrov_sysid)

@@ -8,7 +8,7 @@ add_library(microrov_tune
   problem.cpp
   robust_cost.cpp)
 add_library(microrov::tune ALIAS microrov_tune)
-target_include_directories(microrov_tune PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(microrov_tune PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 # pagmo from its static archive where there is one: the shared libpagmo builds the data of all its
 # benchmark problems (CEC 2006-2014 tables) in static constructors, copying megabytes before
 # main on every start of every program that links it (70 ms of `microrov --version`'s 90 ms).
@@ -26,5 +26,7 @@ if(MICROROV_PAGMO_ARCHIVE)
 else()
   set(pagmo_target Pagmo::pagmo)
 endif()
-target_link_libraries(microrov_tune PUBLIC microrov::lti microrov::vehicle microrov::control microrov::scaleout ${pagmo_target} Threads::Threads)
+# Installed, tune links the shared libpagmo: the archive and its TBB are this build's choice.
+target_link_libraries(microrov_tune PUBLIC microrov::lti microrov::vehicle microrov::control microrov::scaleout
+                      $<BUILD_INTERFACE:${pagmo_target}> $<INSTALL_INTERFACE:Pagmo::pagmo> Threads::Threads)
 microrov_warnings(microrov_tune)

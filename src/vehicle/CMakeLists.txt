@@ -20,7 +20,7 @@ add_library(microrov_vehicle
   turbidity.cpp
   uncertainty.cpp)
 add_library(microrov::vehicle ALIAS microrov_vehicle)
-target_include_directories(microrov_vehicle PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(microrov_vehicle PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(microrov_vehicle PUBLIC microrov::lti microrov::excitation microrov::control nlohmann_json::nlohmann_json
                       PRIVATE microrov::io tomlplusplus::tomlplusplus)
 microrov_warnings(microrov_vehicle)
