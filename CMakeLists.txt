@@ -109,6 +109,16 @@ if(MICROROV_BUILD_TESTS)
                    "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}" "-DFLAGS=${consumer_flags}"
                    -P ${PROJECT_SOURCE_DIR}/tests/cli/consumer/run_consumer.cmake)
   set_tests_properties(cli.ConsumerBuildsAgainstTheInstall PROPERTIES TIMEOUT 120 COST 500)
+  # As a subproject with only Eigen to find (tests/cli/subproject): the libraries alone.
+  set(no_packages "")
+  foreach(p nlohmann_json tomlplusplus Pagmo CLI11 fmt GTest benchmark)
+    list(APPEND no_packages -DCMAKE_DISABLE_FIND_PACKAGE_${p}=ON)
+  endforeach()
+  add_test(NAME cli.SubprojectNeedsOnlyEigenForLti
+           COMMAND ${CMAKE_COMMAND} --fresh -S ${PROJECT_SOURCE_DIR}/tests/cli/subproject -B ${PROJECT_BINARY_DIR}/subproject
+                   -G ${CMAKE_GENERATOR} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                   -DMICROROV_SOURCE_DIR=${PROJECT_SOURCE_DIR} ${no_packages})
+  set_tests_properties(cli.SubprojectNeedsOnlyEigenForLti PROPERTIES TIMEOUT 120)
 endif()
 
 if(MICROROV_BUILD_BENCH)
