@@ -1,6 +1,13 @@
 # The vehicle firmware for the ATmega328P, built with avr-g++ by custom commands: the host project
 # cannot switch toolchains, and the firmware is a handful of files. The logic headers in logic/
 # are also compiled by the host into tests/firmware.
+
+# The budget follows the chip: 32 KB of flash less Optiboot's 512 B and 3.5 KB kept free for
+# the builder; 2 KB of RAM less 512 B kept for the stack. `microrov flash` refuses an image over
+# the flash budget, also in a build without the AVR toolchain.
+set(MICROROV_FLASH_BUDGET_BYTES 28672 CACHE INTERNAL "Flash the firmware may use, .text + .data")
+set(MICROROV_RAM_BUDGET_BYTES 1536 CACHE INTERNAL "Static RAM the firmware may use, .data + .bss")
+
 find_program(MICROROV_AVR_GXX avr-g++)
 find_program(MICROROV_AVR_OBJCOPY avr-objcopy)
 find_program(MICROROV_AVR_SIZE avr-size)
@@ -46,15 +53,21 @@ add_custom_command(OUTPUT ${fw_elf} ${fw_hex}
                    COMMENT "Linking microrov_fw.elf" VERBATIM)
 add_custom_target(firmware ALL DEPENDS ${fw_elf} ${fw_hex})
 
+# Writes the firmware to the board and verifies it (docs/flashing.md): `cmake --build B --target
+# flash`, through Optiboot on MICROROV_FLASH_PORT.
+set(MICROROV_FLASH_PORT /dev/ttyACM0 CACHE STRING "Serial port of the vehicle's board for the flash target")
+add_custom_target(flash COMMAND $<TARGET_FILE:microrov> flash --elf ${fw_elf} --port ${MICROROV_FLASH_PORT}
+                  DEPENDS ${fw_elf} COMMENT "avrdude: microrov_fw.elf to ${MICROROV_FLASH_PORT}" USES_TERMINAL VERBATIM)
+add_dependencies(flash firmware microrov)
+
 # For the firmware-in-the-loop tests.
 set(MICROROV_FIRMWARE_ELF ${fw_elf} CACHE INTERNAL "The vehicle firmware ELF (ATmega328P)")
 
 if(MICROROV_BUILD_TESTS)
-  # The budget follows the chip: 32 KB of flash less Optiboot's 512 B and 3.5 KB kept free for
-  # the builder; 2 KB of RAM less 512 B kept for the stack.
   enable_testing()  # this directory comes before the top level's enable_testing()
   add_test(NAME firmware.Budget
-           COMMAND ${CMAKE_COMMAND} -DAVR_SIZE=${MICROROV_AVR_SIZE} -DELF=${fw_elf} -DFLASH_MAX=28672 -DRAM_MAX=1536
+           COMMAND ${CMAKE_COMMAND} -DAVR_SIZE=${MICROROV_AVR_SIZE} -DELF=${fw_elf} -DFLASH_MAX=${MICROROV_FLASH_BUDGET_BYTES}
+                   -DRAM_MAX=${MICROROV_RAM_BUDGET_BYTES}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_budget.cmake)
   # The same limits and the worst control step in the emulator (needs microrov, built with the
   # tests): 20 emulated seconds of each scenario.

@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libcli11-dev nlohmann-json3-dev libtomlplusplus-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libpagmo-dev
   gcc-avr avr-libc
+  avrdude   # writes the firmware to the board (microrov flash)
   libsimavr-dev libelf-dev   # firmware-in-the-loop (simavr.pc needs libelf.pc)
   gnuplot-nox   # the report's figures
   chromium      # the end-to-end test renders the HTML report headless

@@ -13,6 +13,7 @@ add_executable(microrov
   reproduce_results.cpp
   reproduce_report.cpp
   fil.cpp
+  flash.cpp
   station.cpp
   survey.cpp
   robust.cpp
@@ -21,6 +22,8 @@ add_executable(microrov
   lti_json.cpp)
 target_link_libraries(microrov PRIVATE microrov::lti microrov::sysid microrov::vehicle microrov::tune microrov::ensemble microrov::scaleout microrov::report microrov::io microrov::fil microrov::station CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt tomlplusplus::tomlplusplus)
 microrov_warnings(microrov)
+# The firmware's flash budget, from firmware/CMakeLists.txt: flash refuses what firmware.Budget fails.
+set_source_files_properties(flash.cpp PROPERTIES COMPILE_DEFINITIONS MICROROV_FLASH_BUDGET_BYTES=${MICROROV_FLASH_BUDGET_BYTES})
 # CLI11, nlohmann-json and Eigen (through lti) are header-heavy: parse them once for all the
 # subcommands instead of once per file (about a third of the CLI's build time).
 target_precompile_headers(microrov PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <fmt/core.h> <Eigen/Dense>)

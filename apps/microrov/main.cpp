@@ -10,6 +10,7 @@
 #include "cli_support.hpp"
 #include "design.hpp"
 #include "fil.hpp"
+#include "flash.hpp"
 #include "identify.hpp"
 #include "reproduce.hpp"
 #include "robust.hpp"
@@ -29,7 +30,7 @@ constexpr Subcommand subcommands[] = {
     {"analyze", microrov::cli::add_analyze},   {"simulate", microrov::cli::add_simulate}, {"identify", microrov::cli::add_identify},
     {"tune", microrov::cli::add_tune},         {"design", microrov::cli::add_design},     {"reproduce", microrov::cli::add_reproduce},
     {"fil", microrov::cli::add_fil},           {"station", microrov::cli::add_station},   {"survey", microrov::cli::add_survey},
-    {"robust", microrov::cli::add_robust},
+    {"robust", microrov::cli::add_robust},     {"flash", microrov::cli::add_flash},
 };
 
 }  // namespace

@@ -1,5 +1,6 @@
 add_executable(cli_tests analyze_cli_test.cpp simulate_cli_test.cpp tune_cli_test.cpp identify_cli_test.cpp reproduce_cli_test.cpp
-                         station_cli_test.cpp robust_cli_test.cpp ensemble_cli_test.cpp bounds_cli_test.cpp)
+                         station_cli_test.cpp robust_cli_test.cpp ensemble_cli_test.cpp bounds_cli_test.cpp
+                         flash_cli_test.cpp)
 # The robust tests compute reference margins with the library.
 target_link_libraries(cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json microrov::lti microrov::vehicle)
 target_compile_definitions(cli_tests PRIVATE MICROROV_BIN="$<TARGET_FILE:microrov>" MICROROV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
