@@ -21,6 +21,7 @@ ln -s "$src/data" data && ln -s "$src/scripts" scripts
 # Substring of a command -> why it does not run here. Keep each reason true.
 declare -A skipped=(
   ["--http 127.0.0.1:8080"]="waits for a person to press Start on the dashboard (tests/cli drives the dashboard in a browser)"
+  ["microrov flash"]="writes to a board on a serial port (tests/cli runs it against a stand-in avrdude)"
 )
 
 failures=0 ran=0 not_run=0
