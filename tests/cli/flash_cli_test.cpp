@@ -1,6 +1,7 @@
 // `microrov flash` without a board: avrdude replaced by a script that records its arguments and
-// answers with a chosen exit code and message. What is tested is our side: the avrdude command
-// line, the budget refused before avrdude runs, the port checked, avrdude's failure passed on.
+// answers with a chosen exit code and message (our side: the avrdude command line, the budget
+// refused before avrdude runs, the port checked, avrdude's failure passed on); and, where avrdude
+// is installed, the real avrdude against a pseudo-terminal that answers as Optiboot does.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "run_cli.hpp"
+#include "stk500_stub.hpp"
 
 namespace {
 
@@ -159,6 +161,40 @@ TEST_F(FlashCli, DefaultImageIsTheBuiltFirmwareConvertedToHex) {
   ASSERT_FALSE(argv.empty());
   EXPECT_EQ(argv.back().rfind("flash:w:", 0), 0u);
   EXPECT_EQ(argv.back().substr(argv.back().size() - 6), ".hex:i");
+}
+
+bool avrdude_installed() { return std::system("command -v avrdude >/dev/null 2>&1") == 0; }
+
+TEST_F(FlashCli, AvrdudeWritesAndVerifiesThroughAStandInOptiboot) {
+  if (!avrdude_installed()) GTEST_SKIP() << "avrdude is not installed";
+  microrov::testing::Stk500Stub chip;
+  ASSERT_FALSE(chip.port().empty());
+  const auto r = run_cli("flash --hex " + small_hex + " --port " + chip.port() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(chip.pages_written(), 8);  // 1000 bytes in pages of 128
+  EXPECT_GE(chip.pages_read(), 8);     // read back: avrdude's verification
+  for (std::size_t i = 0; i < 1000; ++i) ASSERT_EQ(chip.flash(i), i & 0xff) << "byte " << i;
+  EXPECT_EQ(chip.flash(1000), 0xff);
+  EXPECT_NE(r.err.find("1000 bytes of flash verified"), std::string::npos) << r.err;
+}
+
+TEST_F(FlashCli, AvrdudeDryRunReachesTheChipAndWritesNothing) {
+  if (!avrdude_installed()) GTEST_SKIP() << "avrdude is not installed";
+  microrov::testing::Stk500Stub chip;
+  const auto r = run_cli("flash --hex " + small_hex + " --port " + chip.port() + " --dry-run");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(chip.pages_written(), 0);
+  EXPECT_EQ(chip.flash(0), 0xff);
+  EXPECT_NE(r.err.find("device signature = 0x1e950f"), std::string::npos) << r.err;
+}
+
+TEST_F(FlashCli, AvrdudeVerificationFailureFailsTheCommand) {
+  if (!avrdude_installed()) GTEST_SKIP() << "avrdude is not installed";
+  microrov::testing::Stk500Stub chip(/*corrupt_reads=*/true);
+  const auto r = run_cli("flash --hex " + small_hex + " --port " + chip.port());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("verification mismatch"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("microrov: avrdude failed (exit 1) writing " + small_hex + " through " + chip.port()), std::string::npos) << r.err;
 }
 
 }  // namespace
