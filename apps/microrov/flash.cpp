@@ -114,9 +114,9 @@ void run(const FlashArgs& a) {
   const Programmer* known = nullptr;
   for (const Programmer& p : programmers)
     if (a.programmer == p.name) known = &p;
+  // Another programmer gets -P and -b only when given: avrdude knows its defaults.
   std::string port = a.port;
   if (port.empty() && known && known->default_port) port = known->default_port;
-  if (port.empty() && !known) throw InputError("--port: programmer '" + a.programmer + "' needs a port (e.g. /dev/ttyUSB0 or usb)");
   // A device path that is not there: a cable or a name to fix, said before avrdude times out.
   if (port.find('/') != std::string::npos && !std::filesystem::exists(port))
     throw InputError("--port: " + port + ": no such device (is the board plugged in? see ls /dev/ttyACM* /dev/ttyUSB*)");

@@ -103,6 +103,9 @@ TEST_F(FlashCli, IspProgrammersEraseTheChipAndUsbaspNeedsNoPort) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(recorded_argv(),
             (std::vector<std::string>{"-c", "avrisp", "-p", "m328p", "-P", port, "-b", "19200", "-U", "flash:w:" + small_hex + ":i"}));
+  r = run_cli("flash --hex " + small_hex + " --programmer usbtiny --avrdude " + stub);  // one the table does not know
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(recorded_argv(), (std::vector<std::string>{"-c", "usbtiny", "-p", "m328p", "-U", "flash:w:" + small_hex + ":i"}));
 }
 
 TEST_F(FlashCli, ImageOverTheBudgetIsRefusedBeforeAvrdudeRuns) {
