@@ -70,6 +70,8 @@ int main() {
     hal::eeprom_read(0, img, param_image_size);
     vehicle.params().load(img);
   }
+  hal::pwm_configure(servo_config(vehicle.params()));  // THR_MODE: H-bridges or ESCs
+  uint8_t outputs_generation = vehicle.params().generation();
   vehicle.begin(&hal::uart_write, cause);
   hal::uart_init();
   hal::twi_init();
@@ -111,6 +113,10 @@ int main() {
     hal::marker(true);  // the control step: supervisor, mode logic, MimoController, mixing
     const Thrust u = vehicle.step(now);
     hal::marker(false);
+    if (vehicle.params().generation() != outputs_generation) {  // a PARAM_SET: from this step on
+      outputs_generation = vehicle.params().generation();
+      hal::pwm_configure(servo_config(vehicle.params()));
+    }
     hal::pwm_write(u);
     vehicle.send_telemetry(now);
     hal::tick_period(vehicle.loop_period_ms());  // CTRL_RATE_HZ is latched at arming

@@ -5,6 +5,7 @@
 
 #include <stdint.h>
 
+#include "../logic/servo.hpp"
 #include "microrov/control/mimo_controller.hpp"
 
 namespace microrov {
@@ -24,8 +25,10 @@ bool twi_read(uint8_t addr, uint8_t* data, uint8_t n);
 bool twi_write_reg(uint8_t addr, uint8_t reg, uint8_t value);
 bool twi_read_regs(uint8_t addr, uint8_t reg, uint8_t* data, uint8_t n);
 
-// pwm.cpp: three H-bridge channels, PWM + direction pin each.
+// pwm.cpp: three thruster channels, H-bridges (PWM + direction pin each, from reset) or servo
+// pulses for ESCs; pwm_configure switches between them.
 void pwm_init();
+void pwm_configure(const ServoConfig& c);
 void pwm_write(const control::ThrusterCommands<float>& u);
 
 // tick.cpp: Timer2 at 1 kHz; the control tick every period_ms.

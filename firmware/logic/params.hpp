@@ -43,6 +43,14 @@ enum Param : uint8_t {
   p_exp_seed,
   p_turb_ntu_v,
   p_turb_ofs_v,
+  p_thr_mode,
+  p_srv_rate_hz,
+  p_srv_min_us,
+  p_srv_max_us,
+  p_srv_db_us,
+  p_srv_rev_v,
+  p_srv_rev_l,
+  p_srv_rev_r,
   param_count
 };
 
@@ -58,7 +66,8 @@ struct ParamInfo {
 static const char param_names[] FW_FLASH =
     "HV_KP\0HV_KI\0YAW_KP\0YAW_KI\0VERT_MAX\0REAR_MAX\0HV_FF\0CTRL_RATE_HZ\0TLM_HZ\0"
     "LINK_TMO_MS\0DEPTH_MAX_M\0ASCEND_CMD\0P_SURF_MBAR\0WATER_RHO\0GYRO_STILL\0EXP_PROFILE\0EXP_AXIS\0"
-    "EXP_AMP\0EXP_STEP_S\0EXP_DUR_S\0EXP_SEED\0TURB_NTU_V\0TURB_OFS_V";
+    "EXP_AMP\0EXP_STEP_S\0EXP_DUR_S\0EXP_SEED\0TURB_NTU_V\0TURB_OFS_V\0"
+    "THR_MODE\0SRV_RATE_HZ\0SRV_MIN_US\0SRV_MAX_US\0SRV_DB_US\0SRV_REV_V\0SRV_REV_L\0SRV_REV_R";
 
 // Gains: the paper's MPA heave gains (400, 104) and its yaw gains (270, 65), command units per m
 // and per rad. Limits: the thrusters' command ranges (data/vehicle/microrov.toml).
@@ -86,6 +95,14 @@ static const ParamInfo param_table[param_count] FW_FLASH = {
     {1.0f, 1.0f, 65535.0f, 1},     // EXP_SEED
     {25.0f, 0.1f, 1000.0f, 0},     // TURB_NTU_V: turbidity sensor calibration, NTU per volt
     {0.1f, -1.0f, 5.0f, 0},        // TURB_OFS_V: its output at 0 NTU, V
+    {0.0f, 0.0f, 1.0f, 1},         // THR_MODE: 0 H-bridges (PWM + direction), 1 ESCs (servo pulses)
+    {50.0f, 50.0f, 400.0f, 1},     // SRV_RATE_HZ: servo pulses per second
+    {1100.0f, 1000.0f, 1500.0f, 1},  // SRV_MIN_US: pulse at full reverse, us
+    {1900.0f, 1500.0f, 2000.0f, 1},  // SRV_MAX_US: pulse at full forward, us
+    {0.0f, 0.0f, 100.0f, 1},       // SRV_DB_US: the ESC's dead band either side of 1500 us, skipped
+    {0.0f, 0.0f, 1.0f, 1},         // SRV_REV_V: 1 reverses the vertical ESC
+    {0.0f, 0.0f, 1.0f, 1},         // SRV_REV_L: 1 reverses the left ESC
+    {0.0f, 0.0f, 1.0f, 1},         // SRV_REV_R: 1 reverses the right ESC
 };
 
 inline ParamInfo param_info(uint8_t i) {
@@ -103,7 +120,7 @@ inline void param_name(uint8_t i, char (&out)[16]) {
 }
 
 constexpr uint16_t param_magic = 0x524D;
-constexpr uint8_t param_version = 2;  // 2: the turbidity calibration added
+constexpr uint8_t param_version = 3;  // 2: the turbidity calibration added, 3: the servo outputs
 constexpr uint16_t param_image_size = 4 + 4 * param_count + 2;
 
 enum class SetResult : uint8_t { accepted, unknown, rejected };

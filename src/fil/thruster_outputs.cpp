@@ -44,16 +44,35 @@ ThrusterOutputs::ThrusterOutputs(Emulator& emu, double vertical_max_command, dou
     : emu_(emu),
       vertical_max_(vertical_max_command),
       rear_max_(rear_max_command),
-      hooks_{{this, 0}, {this, 1}, {this, 2}} {
+      hooks_{{this, 0}, {this, 1}, {this, 2}, {this, 3}, {this, 4}, {this, 5}} {
   avr_t* avr = emu.avr();
   irqs_[0] = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('B'), 0);  // PB0
   irqs_[1] = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('D'), 7);  // PD7
   irqs_[2] = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('D'), 4);  // PD4
-  for (int i = 0; i < 3; ++i) avr_irq_register_notify(irqs_[i], &pin_changed, &hooks_[i]);
+  irqs_[3] = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('B'), 1);  // PB1
+  irqs_[4] = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('D'), 6);  // PD6
+  irqs_[5] = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('D'), 5);  // PD5
+  for (int i = 0; i < 6; ++i) avr_irq_register_notify(irqs_[i], &pin_changed, &hooks_[i]);
 }
 
 ThrusterOutputs::~ThrusterOutputs() {
-  for (int i = 0; i < 3; ++i) avr_irq_unregister_notify(irqs_[i], &pin_changed, &hooks_[i]);
+  for (int i = 0; i < 6; ++i) avr_irq_unregister_notify(irqs_[i], &pin_changed, &hooks_[i]);
+}
+
+void ThrusterOutputs::set_pin(int index, bool level) {
+  const bool was = pins_[index];
+  pins_[index] = level;
+  if (index < 3 || level == was) return;
+  const int k = index - 3;
+  const std::uint64_t now = emu_.avr()->cycle;
+  const double us_per_cycle = 1e6 / static_cast<double>(cpu_hz);
+  if (level) {
+    if (rise_[k] != 0) pulses_[k].period_us = static_cast<double>(now - rise_[k]) * us_per_cycle;
+    rise_[k] = now;
+  } else if (rise_[k] != 0) {
+    pulses_[k].width_us = static_cast<double>(now - rise_[k]) * us_per_cycle;
+    ++pulses_[k].count;
+  }
 }
 
 OutputState ThrusterOutputs::state() const {

@@ -80,6 +80,7 @@ vehicle::Commands FilTransport::settle(double depth_m, std::optional<double> yaw
 vehicle::Measurement FilTransport::measurement() { return impl_->rig.simulator().measure(); }
 
 vehicle::Commands FilTransport::thruster_commands() const { return impl_->rig.outputs().commands(); }
+fil::Pulse FilTransport::thruster_pulse(int index) const { return impl_->rig.outputs().pulse(index); }
 
 std::vector<std::uint8_t> FilTransport::eeprom() const { return impl_->rig.emulator().eeprom(); }
 

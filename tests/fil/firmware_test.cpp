@@ -2,6 +2,7 @@
 // the host-native closed loop, and the failsafes work through the emulated hardware.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -534,5 +535,101 @@ TEST(FirmwareTelemetry, TurbidityFromTheFieldAndARailIsFlagged) {
   EXPECT_EQ(s.vehicle().named.count("turb"), 1u);
 }
 
+// The ESC outputs (THR_MODE 1) on the real image, measured at the pins: each pulse's width and
+// period timed in emulated cycles. The expected width follows from the command the vehicle
+// reports (SERVO_OUTPUT_RAW: 1500 + the command, whole units) and the servo parameters.
+struct ServoBench : Session {
+  // Sticks, then 0.5 s for the command to reach the pins and a fresh SERVO_OUTPUT_RAW.
+  void sticks(int z, int r) {
+    gs.manual_control(0, static_cast<std::int16_t>(z), static_cast<std::int16_t>(r));
+    run(0.5);
+  }
+  // The command (units) of thruster i from the telemetry.
+  double command(int i) {
+    EXPECT_TRUE(vehicle().servo.has_value());
+    return vehicle().servo ? vehicle().servo->servo_raw[i] - 1500.0 : 0.0;
+  }
+  // The width a command asks for: past the dead band, scaled over the rest of the span.
+  static double expected_us(double u, double full, double db, bool reverse) {
+    if (reverse) u = -u;
+    if (u == 0.0) return 1500.0;
+    const double f = std::min(std::abs(u) / full, 1.0);
+    return 1500.0 + (u > 0 ? 1.0 : -1.0) * (db + f * (400.0 - db));
+  }
+  // The median of five successive pulses at thruster i: a pulse whose edge waited for another
+  // interrupt (the 1 kHz tick, the UART) is up to 3 us off, the median is not.
+  fil::Pulse pulse(int i) {
+    std::vector<double> w, p;
+    std::uint64_t seen = fil.thruster_pulse(i).count;
+    for (int ms = 0; w.size() < 5 && ms < 1000; ++ms) {  // 5 pulses at 50 Hz take 0.1 s
+      run(0.001);
+      const fil::Pulse q = fil.thruster_pulse(i);
+      if (q.count == seen) continue;
+      seen = q.count;
+      w.push_back(q.width_us);
+      p.push_back(q.period_us);
+    }
+    EXPECT_EQ(w.size(), 5u) << "no pulses at thruster " << i;
+    fil::Pulse m = fil.thruster_pulse(i);
+    if (w.size() < 5) return m;
+    std::sort(w.begin(), w.end());
+    std::sort(p.begin(), p.end());
+    m.width_us = w[2];
+    m.period_us = p[2];
+    return m;
+  }
+};
+
+TEST(FirmwareThrusters, ServoPulsesAtThePinsFollowTheCommandsTheDeadBandDirectionAndRate) {
+  ServoBench s;
+  const double full[3] = {500.0, 300.0, 300.0};
+  ASSERT_FLOAT_EQ(s.set("THR_MODE", 1.0f), 1.0f);
+  s.run(0.2);
+  for (int i = 0; i < 3; ++i) {  // disarmed: neutral at the default 50 Hz
+    EXPECT_GT(s.pulse(i).count, 5u) << i;
+    EXPECT_NEAR(s.pulse(i).width_us, 1500.0, 1.0) << i;
+    EXPECT_NEAR(s.pulse(i).period_us, 20000.0, 1.0) << i;
+  }
+  s.gs.request_arm(true);
+  s.gs.request_mode(link::Mode::manual);
+  s.run(0.7);
+  s.sticks(0, 1000);  // full down and full yaw: vertical and left full forward, right full reverse
+  ASSERT_TRUE(s.armed());
+  EXPECT_NEAR(s.pulse(0).width_us, 1900.0, 1.0);
+  EXPECT_NEAR(s.pulse(1).width_us, 1900.0, 1.0);
+  EXPECT_NEAR(s.pulse(2).width_us, 1100.0, 1.0);
+  std::printf("servo pulses at full command: %.2f %.2f %.2f us, period %.2f us\n", s.pulse(0).width_us,
+              s.pulse(1).width_us, s.pulse(2).width_us, s.pulse(0).period_us);
+  // Partial commands, a dead band and the right ESC reversed.
+  ASSERT_FLOAT_EQ(s.set("SRV_DB_US", 30.0f), 30.0f);
+  ASSERT_FLOAT_EQ(s.set("SRV_REV_R", 1.0f), 1.0f);
+  s.sticks(300, 200);
+  for (int i = 0; i < 3; ++i) {
+    const double u = s.command(i);
+    EXPECT_NE(u, 0.0) << i;
+    // 1 unit of telemetry rounding (0.8 us on the vertical, 1.3 on a rear) and 0.5 us counts.
+    EXPECT_NEAR(s.pulse(i).width_us, ServoBench::expected_us(u, full[i], 30.0, i == 2), 2.0) << i;
+  }
+  EXPECT_GT(s.pulse(2).width_us, 1500.0) << "reversed: the right thruster's negative command is a forward pulse";
+  s.sticks(498, 0);  // 2 units down: just past the dead band, rear neutral exactly
+  EXPECT_NEAR(s.pulse(0).width_us, 1500.0 + 30.0 + 2.0 / 500.0 * 370.0, 1.0);
+  EXPECT_NEAR(s.pulse(1).width_us, 1500.0, 1.0);
+  EXPECT_NEAR(s.pulse(2).width_us, 1500.0, 1.0);
+  // The fastest rate: 400 Hz, a 2500 us period, full pulses still whole.
+  ASSERT_FLOAT_EQ(s.set("SRV_RATE_HZ", 400.0f), 400.0f);
+  s.sticks(1000, -1000);  // full up, full yaw the other way
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(s.pulse(i).period_us, 2500.0, 1.0) << i;
+  EXPECT_NEAR(s.pulse(0).width_us, 1100.0, 1.0);
+  EXPECT_NEAR(s.pulse(1).width_us, 1100.0, 1.0);
+  EXPECT_NEAR(s.pulse(2).width_us, 1100.0, 1.0) << "reversed: full forward asked, full reverse given";
+  // Back to the H-bridges: PWM and direction pins again.
+  ASSERT_FLOAT_EQ(s.set("THR_MODE", 0.0f), 0.0f);
+  s.sticks(300, 200);
+  const vehicle::Commands pins = s.fil.thruster_commands();
+  EXPECT_NEAR(pins.vertical, s.command(0), 2.0);
+  EXPECT_NEAR(pins.left, s.command(1), 1.2);
+  EXPECT_NEAR(pins.right, s.command(2), 1.2);
+  EXPECT_GT(pins.vertical, 0.0);
+}
 }  // namespace
 }  // namespace microrov::fil

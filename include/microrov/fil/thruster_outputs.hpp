@@ -23,6 +23,14 @@ struct OutputState {
   Channel vertical, left, right;
 };
 
+// The last complete pulse at a thruster's PWM pin (servo mode: an ESC's input), timed in
+// emulated cycles from rising edge to falling edge and from one rising edge to the next.
+struct Pulse {
+  double width_us = 0.0;   // 0: no complete pulse yet
+  double period_us = 0.0;  // 0: fewer than two rising edges yet
+  std::uint64_t count = 0; // complete pulses seen
+};
+
 class ThrusterOutputs {
  public:
   ThrusterOutputs(Emulator& emu, double vertical_max_command, double rear_max_command);
@@ -32,9 +40,12 @@ class ThrusterOutputs {
 
   OutputState state() const;
   vehicle::Commands commands() const;
+  // The pulses at the PWM pins (PB1, PD6, PD5), index 0 vertical, 1 left, 2 right.
+  Pulse pulse(int index) const { return pulses_[index]; }
 
-  // Direction pin levels as seen through the I/O port IRQs (index 0 vertical, 1 left, 2 right).
-  void set_pin(int index, bool level) { pins_[index] = level; }
+  // Pin levels as seen through the I/O port IRQs: index 0..2 the direction pins, 3..5 the PWM
+  // pins (vertical, left, right).
+  void set_pin(int index, bool level);
   struct PinHook {
     ThrusterOutputs* self;
     int index;
@@ -43,9 +54,11 @@ class ThrusterOutputs {
  private:
   Emulator& emu_;
   double vertical_max_, rear_max_;
-  bool pins_[3] = {false, false, false};
-  avr_irq_t* irqs_[3] = {nullptr, nullptr, nullptr};
-  PinHook hooks_[3];
+  bool pins_[6] = {};
+  std::uint64_t rise_[3] = {};  // cycle of the last rising edge at each PWM pin
+  Pulse pulses_[3];
+  avr_irq_t* irqs_[6] = {};
+  PinHook hooks_[6];
 };
 
 }  // namespace microrov::fil

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "microrov/fil/cycle_probe.hpp"
+#include "microrov/fil/thruster_outputs.hpp"
 #include "microrov/station/transport.hpp"
 #include "microrov/station/vehicle_start.hpp"
 #include "microrov/vehicle/params.hpp"
@@ -51,6 +52,7 @@ class FilTransport final : public Transport {
   vehicle::Commands settle(double depth_m, std::optional<double> yaw_rad);
   vehicle::Measurement measurement();           // the sensors' latest samples, as the chips serve them
   vehicle::Commands thruster_commands() const;  // decoded from the PWM and direction pins now
+  fil::Pulse thruster_pulse(int index) const;  // fil::ThrusterOutputs::pulse: 0 vertical, 1 left, 2 right
   std::vector<std::uint8_t> eeprom() const;     // as the firmware left it
 
  private:
