@@ -15,12 +15,15 @@ namespace fw {
 enum Stream : uint8_t {  // bit order = priority
   s_status = 1 << 0,     // STATUSTEXT from the queue
   s_heartbeat = 1 << 1,  // 1 Hz
-  s_param = 1 << 2,      // one PARAM_VALUE of a PARAM_REQUEST_LIST per tick
-  s_attitude = 1 << 3,   // TLM_HZ: heading, yaw rate
-  s_position = 1 << 4,   // TLM_HZ: depth (LOCAL_POSITION_NED.z)
-  s_flags = 1 << 5,      // 1 Hz: NAMED_VALUE_FLOAT "flags"
-  s_reset = 1 << 6,      // once: NAMED_VALUE_FLOAT "reset" (MCUSR bits)
-  s_ctrl = 1 << 7,       // TLM_HZ: SERVO_OUTPUT_RAW; NAMED_VALUE_FLOAT u_heave, u_yaw, depth_sp, yaw_sp
+  s_attitude = 1 << 2,   // TLM_HZ: heading, yaw rate
+  s_position = 1 << 3,   // TLM_HZ: depth (LOCAL_POSITION_NED.z)
+  s_flags = 1 << 4,      // 1 Hz: NAMED_VALUE_FLOAT "flags"
+  s_reset = 1 << 5,      // once: NAMED_VALUE_FLOAT "reset" (MCUSR bits)
+  s_ctrl = 1 << 6,       // TLM_HZ: SERVO_OUTPUT_RAW; NAMED_VALUE_FLOAT u_heave, u_yaw, depth_sp, yaw_sp
+  // The PARAM_VALUEs of a PARAM_REQUEST_LIST, last: they fill the slots the streams leave (up
+  // to three a tick), so a list never delays ATTITUDE or LOCAL_POSITION_NED (sent first, a
+  // list of 31 held the position back for 0.2 s, a gap in the station's log).
+  s_param = 1 << 7,
 };
 
 class TelemetryScheduler {

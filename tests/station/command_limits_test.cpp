@@ -41,8 +41,10 @@ TEST(CommandLimits, ParametersAsTheFirmwaresTableHasThem) {
   const std::string unknown = param_error("HV_KD", 1.0);
   EXPECT_EQ(unknown.rfind("'HV_KD' is not a parameter of the vehicle (one of: HV_KP, HV_KI, YAW_KP, ", 0), 0u) << unknown;
   EXPECT_NE(param_error("A_NAME_OF_17_CHRS", 1.0).find("is not a parameter"), std::string::npos);
-  EXPECT_EQ(param_names().size(), 23u);
+  EXPECT_EQ(param_names().size(), 31u);
   EXPECT_EQ(param_names().front(), "HV_KP");
+  EXPECT_EQ(param_names().back(), "SRV_REV_R");
+  EXPECT_EQ(param_error("SRV_RATE_HZ", 401.0), "SRV_RATE_HZ = 401 is outside its range 50 .. 400");
 }
 
 // PARAM_SET and PARAM_VALUE carry float32: 1e39 does not fit one (the vehicle would get inf,
