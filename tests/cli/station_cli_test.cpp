@@ -71,7 +71,7 @@ TEST(StationCli, ScenarioOneMissionHeadlessThenIdentifyReadsTheLog) {
   const nlohmann::json params = nlohmann::json::parse(slurp(dir + "/params.json"));
   EXPECT_FLOAT_EQ(params.at("HV_KP").get<float>(), 750.85f);
   EXPECT_FLOAT_EQ(params.at("YAW_KP").get<float>(), 147.80f);
-  EXPECT_EQ(params.size(), 23u);
+  EXPECT_EQ(params.size(), 31u);  // every parameter of the firmware's table
   const auto id = run_cli("identify --data " + csv[0] + " --input u_heave --output depth_m --model tf --orders 2,1 --json");
   ASSERT_EQ(id.exit_code, 0) << id.err;
   EXPECT_GT(nlohmann::json::parse(id.out).at("fit_pct").get<double>(), 50.0);
